@@ -1,0 +1,1 @@
+"""Code written by :mod:`derivation`; never edited by hand (``smallpert derive``)."""
