@@ -1,0 +1,1 @@
+"""Symbolic derivation of the small-perturbation equations (sympy)."""

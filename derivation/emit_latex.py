@@ -1,0 +1,86 @@
+"""Emit LaTeX for handouts: the nonlinear equations, the perturbation steps, the matrices.
+
+Each file is a fragment to ``\\input`` into a document with amsmath; symbols are typeset
+with the documented LaTeX names of :mod:`derivation.names`.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derivation.codegen import banner, latex_names
+from derivation.forms import Form
+from derivation.perturbation import ExpansionSteps, Setting, perturbation_symbols
+from derivation.rigid_body import implicit_form, residuals, rigid_body_symbols
+
+ROW_TITLES = (
+    "x-force", "y-force", "z-force", "rolling moment", "pitching moment", "yawing moment",
+    "bank-angle kinematics", "pitch-attitude kinematics", "heading kinematics",
+    "north position", "east position", "altitude",
+)
+
+
+def _header(source: str, title: str) -> str:
+    return banner(source, comment="%") + f"% {title}\n"
+
+
+def _equation_rows(lhs: sp.Matrix, rhs: sp.Matrix, names: dict) -> str:
+    rows = []
+    for title, left, right in zip(ROW_TITLES, lhs, rhs):
+        rows.append(f"  % {title}\n  {sp.latex(left, symbol_names=names)} &= "
+                    f"{sp.latex(right, symbol_names=names)}")
+    return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}\n"
+
+
+def nonlinear_tex() -> str:
+    """The twelve nonlinear equations as E(x)·ẋ = f(x, F, G), one row each."""
+    s = rigid_body_symbols()
+    E, f = implicit_form(s, residuals(s))
+    lhs = (E * s.state_rate).applyfunc(sp.expand)
+    names = latex_names(lhs, f)
+    return (_header("derivation.rigid_body", "Nonlinear rigid-body equations, body axes")
+            + _equation_rows(lhs, f, names))
+
+
+def perturbation_tex(setting: Setting, steps: ExpansionSteps) -> str:
+    """The route-(a) steps: reference condition, trim equations, first-order equations."""
+    dx, dxdot, du = perturbation_symbols(setting)
+    zero = sp.zeros(12, 1)
+    names = latex_names(steps.zeroth_order, steps.first_order, steps.linear, dx, dxdot, du)
+    names[steps.epsilon] = r"\varepsilon"
+    reference = ", ".join(
+        f"{sp.latex(k, symbol_names=latex_names(sp.Matrix([k])))} = "
+        f"{sp.latex(v, symbol_names=latex_names(sp.Matrix([v])))}"
+        for k, v in setting.reference_state.items() if k != v)
+    trim = ",\\quad ".join(
+        f"{sp.latex(k, symbol_names=names | latex_names(sp.Matrix([k])))} = "
+        f"{sp.latex(v, symbol_names=names | latex_names(sp.Matrix([v])))}"
+        for k, v in steps.trim_solution.items())
+    return (
+        _header("derivation.perturbation", "Small-perturbation expansion, route (a)")
+        + "% Reference condition: steady, wings-level, rectilinear flight.\n"
+        + f"\\[ {reference} \\]\n"
+        + "% Substituting x = x_0 + epsilon Delta x; the terms of order epsilon^0:\n"
+        + _equation_rows(steps.zeroth_order, zero, names)
+        + "% whose solution (the trim equations) is\n"
+        + f"\\[ {trim} \\]\n"
+        + "% The terms of order epsilon^1, with the trim equations substituted:\n"
+        + _equation_rows(steps.linear, zero, names)
+    )
+
+
+def form_tex(form: Form) -> str:
+    """M·ẋ = A·x + B·u of one form as a matrix equation."""
+    states = sp.Matrix([sp.Symbol(s, real=True) for s in form.states])
+    inputs = sp.Matrix([sp.Symbol(u, real=True) for u in form.inputs])
+    names = latex_names(form.M, form.A, form.B, states, inputs)
+    rates = sp.Matrix([sp.Symbol(s + "dot", real=True) for s in form.states])
+    names |= latex_names(rates)
+
+    def tex(m: sp.Matrix) -> str:
+        return sp.latex(m, symbol_names=names, mat_delim="[")
+
+    return (_header("derivation.forms", form.title)
+            + "\\begin{equation}\n"
+            + f"{tex(form.M)} {tex(rates)} = {tex(form.A)} {tex(states)} + "
+            + f"{tex(form.B)} {tex(inputs)}\n\\end{{equation}}\n")

@@ -1,0 +1,197 @@
+"""The longitudinal and lateral-directional forms M·ẋ = A·x + B·u that are emitted.
+
+The coupled 12-state system of :mod:`derivation.perturbation` is split into its
+longitudinal and lateral-directional sets (the coupling blocks are exactly zero for a
+symmetric aircraft about a wings-level reference; :func:`coupling_blocks` returns them for
+the tests), each row is normalised (force rows by m, moment rows by Ix, Iy, Iz), and the
+lateral velocity is replaced by the sideslip β = v/V0. The lateral set is given both with
+the unprimed derivatives, the product of inertia Ixz kept in M, and in CR-2144's primed
+derivatives, where the roll and yaw rows are solved for ṗ and ṙ; the priming relations
+L' = G·(L + (Ixz/Ix)·N), N' = G·(N + (Ixz/Iz)·L), G = 1/(1 − Ixz²/(Ix·Iz)) are derived
+here from that solve (Heffley & Jewell 1972, Section II; Etkin & Reid 1996, Eq. 4.9,19),
+not typed in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+
+from derivation.force_model import ForceModel
+from derivation.names import (
+    LATERAL_EXTRA_STATES,
+    LATERAL_INPUTS,
+    LATERAL_STATES,
+    LONGITUDINAL_DERIVATIVES,
+    LONGITUDINAL_EXTRA_STATES,
+    LONGITUDINAL_INPUTS,
+    LONGITUDINAL_STATES,
+    PRIMED_ROLL_YAW_DERIVATIVES,
+    SIDE_FORCE_DERIVATIVES,
+    UNPRIMED_ROLL_YAW_DERIVATIVES,
+)
+from derivation.perturbation import full_linear_system
+
+# Index of each nonlinear state (and of its equation row) in rigid_body.residuals.
+_INDEX = {name: i for i, name in enumerate(
+    ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_E", "y_E", "h"))}
+_CONTROL_INDEX = {"delta_e": 0, "delta_T": 1, "delta_a": 2, "delta_r": 3}
+LONGITUDINAL_SET = ("u", "w", "q", "theta", "x_E", "h")
+LATERAL_SET = ("v", "p", "r", "phi", "psi", "y_E")
+REFERENCE_PARAMETERS = ("U0", "W0", "theta0", "g")
+LATERAL_INERTIAS = ("Ix", "Iz", "Ixz")
+_ROW_DIVISOR = {"u": "m", "v": "m", "w": "m", "p": "Ix", "q": "Iy", "r": "Iz"}
+
+
+@dataclass(frozen=True)
+class Form:
+    """One emitted model: M·ẋ = A·x + B·u with named states, inputs and parameters."""
+
+    name: str
+    title: str
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+    parameters: tuple[str, ...]
+    M: sp.Matrix
+    A: sp.Matrix
+    B: sp.Matrix
+
+
+def _sym(name: str) -> sp.Symbol:
+    return sp.Symbol(name, real=True)
+
+
+def _normalised_full(model: ForceModel) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """The 12-state system with each dynamic row divided by its mass or inertia."""
+    return tuple(m.copy() for m in _normalised_full_cached(model))
+
+
+@lru_cache(maxsize=8)
+def _normalised_full_cached(model: ForceModel) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    E, A, B = full_linear_system(model)
+    for state, divisor in _ROW_DIVISOR.items():
+        i = _INDEX[state]
+        scale = 1 / _sym(divisor)
+        E[i, :] = (E[i, :] * scale).applyfunc(sp.expand)
+        A[i, :] = (A[i, :] * scale).applyfunc(sp.expand)
+        B[i, :] = (B[i, :] * scale).applyfunc(sp.expand)
+    return E, A, B
+
+
+def _block(matrix: sp.Matrix, rows: tuple[str, ...], cols: tuple[str, ...],
+           col_index: dict[str, int] = _INDEX) -> sp.Matrix:
+    return sp.Matrix([[matrix[_INDEX[r], col_index[c]] for c in cols] for r in rows])
+
+
+def coupling_blocks(model: ForceModel | None = None) -> dict[str, sp.Matrix]:
+    """The blocks linking the longitudinal and lateral sets; all are exactly zero."""
+    E, A, B = _normalised_full(model or ForceModel())
+    lon, lat = LONGITUDINAL_SET, LATERAL_SET
+    return {
+        "M lon<-lat": _block(E, lon, lat), "M lat<-lon": _block(E, lat, lon),
+        "A lon<-lat": _block(A, lon, lat), "A lat<-lon": _block(A, lat, lon),
+        "B lon<-lat inputs": _block(B, lon, LATERAL_INPUTS, _CONTROL_INDEX),
+        "B lat<-lon inputs": _block(B, lat, LONGITUDINAL_INPUTS, _CONTROL_INDEX),
+    }
+
+
+def _parameters(matrices: tuple[sp.Matrix, ...], ordered: tuple[str, ...]) -> tuple[str, ...]:
+    present = set().union(*(m.free_symbols for m in matrices))
+    names = {s.name for s in present}
+    unknown = names - set(ordered)
+    if unknown:
+        raise ValueError(f"undocumented symbols in a form: {sorted(unknown)}")
+    return tuple(n for n in ordered if n in names)
+
+
+def _longitudinal(model: ForceModel, extended: bool) -> Form:
+    E, A, B = _normalised_full(model)
+    states = LONGITUDINAL_STATES + (LONGITUDINAL_EXTRA_STATES if extended else ())
+    M_, A_, B_ = (_block(E, states, states), _block(A, states, states),
+                  _block(B, states, LONGITUDINAL_INPUTS, _CONTROL_INDEX))
+    order = tuple(q.name for q in LONGITUDINAL_DERIVATIVES) + REFERENCE_PARAMETERS
+    name = "longitudinal_extended" if extended else "longitudinal"
+    title = "Longitudinal small-perturbation equations, body axes" + \
+        (", with forward position and altitude" if extended else "")
+    return Form(name, title, states, LONGITUDINAL_INPUTS, _parameters((M_, A_, B_), order),
+                M_, A_, B_)
+
+
+def _lateral_unprimed(model: ForceModel, extended: bool) -> tuple[sp.Matrix, ...]:
+    """Lateral set in β (v = V0·β), unprimed derivatives, Ixz coupling kept in M."""
+    E, A, B = _normalised_full(model)
+    full_states = LATERAL_SET if extended else LATERAL_SET[:4]
+    M_ = _block(E, full_states, full_states)
+    A_ = _block(A, full_states, full_states)
+    B_ = _block(B, full_states, LATERAL_INPUTS, _CONTROL_INDEX)
+    V0 = sp.sqrt(_sym("U0") ** 2 + _sym("W0") ** 2)
+    # Column change v = V0·β, then the side-force row divided by V0.
+    M_[:, 0] = M_[:, 0] * V0
+    A_[:, 0] = A_[:, 0] * V0
+    for matrix in (M_, A_, B_):
+        matrix[0, :] = matrix[0, :] / V0
+    return tuple(m.applyfunc(sp.expand) for m in (M_, A_, B_))
+
+
+def priming_relations() -> tuple[sp.Matrix, sp.Matrix, dict[str, sp.Symbol]]:
+    """Derive the primed derivatives from the roll-yaw block of the unprimed lateral M.
+
+    Returns ``(prime, unprime, symbols)``: 2×1 matrices giving (L', N') in terms of generic
+    unprimed (L, N) and the inverse, with the inertia symbols used.
+    """
+    Ix, Iz, Ixz = (_sym(n) for n in LATERAL_INERTIAS)
+    L, N, Lp, Np = (_sym(n) for n in ("L", "N", "L_primed", "N_primed"))
+    # Rows p and r of the unprimed lateral M, from the rigid-body equations divided by Ix, Iz.
+    M_, _A, _B = _lateral_unprimed(ForceModel(), extended=False)
+    coupling = M_[1:3, 1:3]
+    # Solving the coupled rows for ṗ and ṙ multiplies the moments by coupling⁻¹.
+    prime = (coupling.LUsolve(sp.Matrix([L, N]))).applyfunc(sp.factor)
+    unprime = (coupling * sp.Matrix([Lp, Np])).applyfunc(sp.expand)
+    return prime, unprime, {"Ix": Ix, "Iz": Iz, "Ixz": Ixz, "L": L, "N": N,
+                            "L_primed": Lp, "N_primed": Np}
+
+
+def _lateral(model: ForceModel, extended: bool, primed: bool) -> Form:
+    M_, A_, B_ = _lateral_unprimed(model, extended)
+    states = LATERAL_STATES + (LATERAL_EXTRA_STATES if extended else ())
+    derivatives = SIDE_FORCE_DERIVATIVES + UNPRIMED_ROLL_YAW_DERIVATIVES
+    extra = LATERAL_INERTIAS
+    if primed:
+        coupling = M_[1:3, 1:3]
+        for matrix in (A_, B_):
+            matrix[1:3, :] = coupling.LUsolve(matrix[1:3, :])
+        M_[1:3, :] = coupling.LUsolve(M_[1:3, :])
+        _prime, unprime, sym = priming_relations()
+        # Express the solved rows in primed derivatives: substitute L = L' − (Ixz/Ix)·N', ...
+        pairs = {}
+        for lq, nq in zip(UNPRIMED_ROLL_YAW_DERIVATIVES[:5], UNPRIMED_ROLL_YAW_DERIVATIVES[5:]):
+            l_primed = _sym(lq.name.replace("_unprimed", ""))
+            n_primed = _sym(nq.name.replace("_unprimed", ""))
+            relation = {sym["L_primed"]: l_primed, sym["N_primed"]: n_primed}
+            pairs[_sym(lq.name)] = unprime[0].xreplace(relation)
+            pairs[_sym(nq.name)] = unprime[1].xreplace(relation)
+        M_, A_, B_ = (m.xreplace(pairs).applyfunc(sp.cancel).applyfunc(sp.expand)
+                      for m in (M_, A_, B_))
+        derivatives = SIDE_FORCE_DERIVATIVES + PRIMED_ROLL_YAW_DERIVATIVES
+        extra = ()
+    order = tuple(q.name for q in derivatives) + REFERENCE_PARAMETERS + extra
+    name = "lateral" + ("_extended" if extended else "") + ("" if primed else "_unprimed")
+    title = "Lateral-directional small-perturbation equations, body axes, " + \
+        ("primed derivatives" if primed else "unprimed derivatives with Ixz in M") + \
+        (", with heading and lateral position" if extended else "")
+    return Form(name, title, states, LATERAL_INPUTS, _parameters((M_, A_, B_), order),
+                M_, A_, B_)
+
+
+def forms(model: ForceModel | None = None) -> tuple[Form, ...]:
+    """Every emitted form, in a fixed order."""
+    model = model or ForceModel()
+    return (
+        _longitudinal(model, extended=False),
+        _longitudinal(model, extended=True),
+        _lateral(model, extended=False, primed=True),
+        _lateral(model, extended=True, primed=True),
+        _lateral(model, extended=False, primed=False),
+    )
