@@ -1,0 +1,245 @@
+"""The generated code equals the symbolic matrices; it is current, deterministic, and light."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from derivation import derive
+from derivation.force_model import ForceModel
+from derivation.forms import forms
+
+ROOT = Path(__file__).resolve().parents[1]
+FORMS = {f.name: f for f in forms()}
+
+
+def random_parameters(form, rng: np.random.Generator) -> dict[str, float]:
+    values = {name: rng.uniform(-2.0, 2.0) for name in form.parameters}
+    # Physically meaningful where it matters: forward flight, a plausible attitude, positive
+    # inertias with Ix·Iz > Ixz².
+    values.update({"U0": rng.uniform(100, 900), "W0": rng.uniform(-60, 60),
+                   "theta0": rng.uniform(-0.5, 0.5), "g": 32.174})
+    if "Ix" in values:
+        values.update({"Ix": rng.uniform(2e3, 5e3), "Iz": rng.uniform(4e4, 6e4),
+                       "Ixz": rng.uniform(-3e3, 3e3)})
+    return values
+
+
+def symbolic_value(matrix: sp.Matrix, values: dict[str, float]) -> np.ndarray:
+    table = {s: values[s.name] for s in matrix.free_symbols}
+    return np.array(matrix.subs(table).evalf(30).tolist(), dtype=float)
+
+
+@pytest.mark.parametrize("name", sorted(FORMS))
+def test_numpy_module_equals_symbolic_matrices(name):
+    form = FORMS[name]
+    module = importlib.import_module(f"generated.{name}")
+    assert module.STATES == form.states and module.INPUTS == form.inputs
+    assert module.PARAMETERS == form.parameters
+    assert set(module.UNITS) == set(form.states + form.inputs + form.parameters)
+    rng = np.random.default_rng(20261213)
+    for _ in range(3):
+        values = random_parameters(form, rng)
+        M, A, B = module.matrices(**values)
+        for generated, symbolic in ((M, form.M), (A, form.A), (B, form.B)):
+            # Straight-line double-precision code vs 30-digit evaluation: rounding only.
+            np.testing.assert_allclose(generated, symbolic_value(symbolic, values),
+                                       rtol=1e-13, atol=1e-13)
+
+
+@pytest.mark.parametrize("name", sorted(FORMS))
+def test_casadi_functions_equal_numpy_modules(name):
+    import generated.casadi_models as casadi_models
+
+    module = importlib.import_module(f"generated.{name}")
+    function = getattr(casadi_models, name)()
+    values = random_parameters(FORMS[name], np.random.default_rng(7))
+    result = function(**values)
+    for label, expected in zip("MAB", module.matrices(**values)):
+        np.testing.assert_allclose(np.array(result[label]), expected, rtol=1e-14, atol=1e-14)
+        # Structural zeros of the CasADi matrices are exactly the zero entries.
+        sparsity = np.array(result[label].sparsity())
+        assert np.array_equal(sparsity != 0, expected != 0) or np.all(expected[sparsity == 0] == 0)
+
+
+def test_numpy_matrices_broadcast_over_parameter_arrays():
+    import generated.lateral as lateral
+
+    rng = np.random.default_rng(3)
+    samples = [random_parameters(FORMS["lateral"], rng) for _ in range(5)]
+    stacked = {k: np.array([s[k] for s in samples]) for k in lateral.PARAMETERS}
+    M, A, B = lateral.matrices(**stacked)
+    assert A.shape == (5, 4, 4) and B.shape == (5, 4, 2)
+    for i, sample in enumerate(samples):
+        np.testing.assert_array_equal(A[i], lateral.matrices(**sample)[1])
+
+
+def test_generated_priming_matches_cr2144_formula():
+    import generated.priming as priming
+
+    Ix, Iz, Ixz, L, N = 3582.0, 56669.0, 2658.0, -20.0, 2.5
+    G = 1 / (1 - Ixz**2 / (Ix * Iz))
+    Lp, Np = priming.prime(Ix, Iz, Ixz, L, N)
+    assert Lp == pytest.approx((L + Ixz / Ix * N) * G, rel=1e-14)
+    assert Np == pytest.approx((N + Ixz / Iz * L) * G, rel=1e-14)
+    assert priming.unprime(Ix, Iz, Ixz, Lp, Np) == pytest.approx((L, N), rel=1e-13)
+
+
+def test_rigid_body_function_gives_steady_flight_at_trim():
+    import generated.casadi_models as casadi_models
+
+    # At trim the body force balances gravity: X0 = m g sin θ0, Z0 = −m g cos θ0, so all
+    # body accelerations vanish and the altitude rate is V sin γ (γ = 0 here).
+    m, g, theta, V = 439.0, 32.174, np.radians(2.3), 286.9
+    x = [V * np.cos(theta), 0, V * np.sin(theta), 0, 0, 0, 0, theta, 0, 0, 0, 0]
+    forces = [m * g * np.sin(theta), 0, -m * g * np.cos(theta)]
+    xdot = np.array(casadi_models.rigid_body()(x, forces, [0, 0, 0],
+                                               [m, 3582, 55802, 56669, 2658, g])).ravel()
+    np.testing.assert_allclose(xdot[:9], 0, atol=1e-12)
+    assert xdot[9] == pytest.approx(V) and xdot[11] == pytest.approx(0, abs=1e-12)
+
+
+def test_importing_generated_and_analysis_does_not_load_sympy():
+    modules = [f"generated.{n}" for n in FORMS] + ["generated.priming", "generated.casadi_models",
+                                                    "analysis", "analysis.cli"]
+    modules += sorted(f"analysis.{p.stem}" for p in (ROOT / "analysis").glob("*.py")
+                      if p.stem not in ("__init__", "__main__"))
+    code = ("import importlib, sys\n"
+            f"for m in {modules!r}: importlib.import_module(m)\n"
+            "print('sympy' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=ROOT, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_check_passes_on_the_checked_in_tree():
+    assert derive.differences(derive.render(), derive.GENERATED) == []
+
+
+@pytest.fixture()
+def copied_tree(tmp_path):
+    target = tmp_path / "generated"
+    shutil.copytree(derive.GENERATED, target, ignore=shutil.ignore_patterns("__pycache__"))
+    return target
+
+
+def test_check_fails_after_a_one_character_edit(copied_tree, capsys):
+    path = copied_tree / "lateral.py"
+    text = path.read_text()
+    path.write_text(text.replace("A[..., 1, 0] = Lbeta", "A[..., 1, 0] = Lbetb"))
+    assert derive.main(check=True, directory=copied_tree) == 1
+    out = capsys.readouterr()
+    assert "-    A[..., 1, 0] = Lbetb" in out.out and "+    A[..., 1, 0] = Lbeta" in out.out
+    assert "smallpert derive" in out.err
+
+
+def test_check_fails_on_an_extra_or_a_missing_file(copied_tree, capsys):
+    (copied_tree / "stray.py").write_text("x = 1\n")
+    assert derive.main(check=True, directory=copied_tree) == 1
+    assert "extra file generated/stray.py" in capsys.readouterr().out
+    (copied_tree / "stray.py").unlink()
+    (copied_tree / "octave" / "lateral_matrices.m").unlink()
+    assert derive.main(check=True, directory=copied_tree) == 1
+    assert "generated/octave/lateral_matrices.m (missing)" in capsys.readouterr().out
+    assert derive.main(check=False, directory=copied_tree) == 0
+    assert derive.main(check=True, directory=copied_tree) == 0
+
+
+def test_failed_derivation_leaves_generated_intact(copied_tree, monkeypatch):
+    before = derive.files_on_disk(copied_tree)
+    (copied_tree / "lateral.py").write_text("stale\n")
+
+    def broken(*_args, **_kwargs):
+        raise RuntimeError("emitter failure")
+
+    monkeypatch.setattr(derive, "casadi_module", broken)
+    with pytest.raises(RuntimeError):
+        derive.main(check=False, directory=copied_tree)
+    after = derive.files_on_disk(copied_tree)
+    assert after["lateral.py"] == "stale\n"
+    assert {k: v for k, v in after.items() if k != "lateral.py"} == \
+        {k: v for k, v in before.items() if k != "lateral.py"}
+    assert not list(copied_tree.rglob("*.tmp"))
+
+
+def test_derivation_is_byte_identical_under_two_hash_seeds():
+    code = ("import hashlib; from derivation.derive import render\n"
+            "files = render()\n"
+            "print(hashlib.sha256(repr(sorted(files.items())).encode()).hexdigest())")
+    digests = set()
+    for seed in ("0", "4242"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             cwd=ROOT, env=env, check=True)
+        digests.add(out.stdout.strip())
+    on_disk = derive.files_on_disk(derive.GENERATED)
+    digests.add(hashlib.sha256(repr(sorted(on_disk.items())).encode()).hexdigest())
+    assert len(digests) == 1
+
+
+def test_model_change_alters_generated_code_where_it_should_and_nowhere_else():
+    base = derive.render()
+    without_mwdot = derive.render(ForceModel(frozenset({"Mwdot"})))
+    changed = {name for name in base if base[name] != without_mwdot[name]}
+    assert changed == {
+        "longitudinal.py", "longitudinal_extended.py", "casadi_models.py",
+        "octave/longitudinal_matrices.m", "octave/longitudinal_extended_matrices.m",
+        "latex/longitudinal.tex", "latex/longitudinal_extended.tex", "latex/perturbation.tex",
+    }
+    old = base["longitudinal.py"].splitlines()
+    new = without_mwdot["longitudinal.py"].splitlines()
+    removed = [line for line in old if line not in new]
+    added = [line for line in new if line not in old]
+    # Only the Mwdot entry, its parameter and its documentation go; nothing else is touched:
+    # every removed line mentions Mwdot, and every added line is a removed one without it.
+    assert removed and all("Mwdot" in line for line in removed)
+    assert all("Mwdot" not in line for line in new)
+
+    def without(line: str) -> str:
+        for piece in (" 'Mwdot',", "Mwdot, ", " numpy.shape(Mwdot),"):
+            line = line.replace(piece, "")
+        return line
+
+    assert set(added) == {without(line) for line in removed} - {without(line) for line in removed
+                                                                 if "Mwdot" in without(line)}
+
+    without_xq = derive.render(ForceModel(frozenset({"Xq"})))
+    old_lines = set(base["longitudinal.py"].splitlines())
+    new_lines = set(without_xq["longitudinal.py"].splitlines())
+    assert "    A[..., 0, 2] = -W0 + Xq" in old_lines - new_lines
+    assert "    A[..., 0, 2] = -W0" in new_lines - old_lines
+
+
+def test_cli_check_exits_zero_on_clean_tree():
+    out = subprocess.run([sys.executable, "-m", "analysis.cli", "derive", "--check"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "generated/ is current" in out.stdout
+
+
+def test_octave_functions_run_and_match_numpy(tmp_path):
+    octave = shutil.which("octave-cli") or shutil.which("octave")
+    if octave is None:
+        pytest.skip("GNU Octave is not installed; the Octave emitter is checked by text only")
+    import generated.lateral_unprimed as module
+
+    values = random_parameters(FORMS["lateral_unprimed"], np.random.default_rng(11))
+    fields = "; ".join(f"p.{k} = {v!r}" for k, v in values.items())
+    script = (f"addpath('{derive.GENERATED / 'octave'}'); {fields}; "
+              "[M, A, B] = lateral_unprimed_matrices(p); "
+              "printf('%.17g ', M', A', B');")
+    out = subprocess.run([octave, "--no-gui", "--quiet", "--eval", script],
+                         capture_output=True, text=True, check=True)
+    numbers = np.array(out.stdout.split(), dtype=float)
+    M, A, B = module.matrices(**values)
+    np.testing.assert_allclose(numbers, np.concatenate([M.ravel(), A.ravel(), B.ravel()]),
+                               rtol=1e-14, atol=1e-14)
