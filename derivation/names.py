@@ -90,15 +90,14 @@ REFERENCE: tuple[Quantity, ...] = (
 
 def _derivatives(force: str, unit_of: dict[str, str], latex_force: str,
                  variables: tuple[tuple[str, str, str], ...], divisor: str,
-                 suffix: str = "", prime: str = "") -> tuple[Quantity, ...]:
+                 suffix: str = "", prime: str = "", note: str = "") -> tuple[Quantity, ...]:
     """Quantities named force + variable, e.g. ``Xu`` = (1/m) dX/du."""
     out = []
     for variable, latex_variable, per in variables:
         out.append(_q(
             f"{force}{variable}{suffix}",
             unit_of[variable],
-            f"(1/{divisor}) d{force}/d{variable}{' (' + suffix.strip('_') + ')' if suffix else ''}"
-            f", per {per}",
+            f"(1/{divisor}) d{force}/d{variable}{note}, per {per}",
             f"{latex_force}{prime}_{{{latex_variable}}}",
         ))
     return tuple(out)
@@ -138,14 +137,18 @@ SIDE_FORCE_DERIVATIVES: tuple[Quantity, ...] = _derivatives(
 
 # Unprimed rolling and yawing derivatives (L/Ix, N/Iz), the form the Euler equations give.
 UNPRIMED_ROLL_YAW_DERIVATIVES: tuple[Quantity, ...] = (
-    _derivatives("L", _ROLL_YAW_UNITS, "L", _ROLL_YAW_VARIABLES, "Ix", suffix="_unprimed")
-    + _derivatives("N", _ROLL_YAW_UNITS, "N", _ROLL_YAW_VARIABLES, "Iz", suffix="_unprimed")
+    _derivatives("L", _ROLL_YAW_UNITS, "L", _ROLL_YAW_VARIABLES, "Ix", suffix="_unprimed",
+                 note=" (unprimed)")
+    + _derivatives("N", _ROLL_YAW_UNITS, "N", _ROLL_YAW_VARIABLES, "Iz", suffix="_unprimed",
+                   note=" (unprimed)")
 )
 
 # Primed derivatives, CR-2144's: the product of inertia folded in (see derivation.forms).
 PRIMED_ROLL_YAW_DERIVATIVES: tuple[Quantity, ...] = (
-    _derivatives("L", _ROLL_YAW_UNITS, "L", _ROLL_YAW_VARIABLES, "Ix (primed)", prime="'")
-    + _derivatives("N", _ROLL_YAW_UNITS, "N", _ROLL_YAW_VARIABLES, "Iz (primed)", prime="'")
+    _derivatives("L", _ROLL_YAW_UNITS, "L", _ROLL_YAW_VARIABLES, "Ix", prime="'",
+                 note=" primed: (L + (Ixz/Ix) N) G")
+    + _derivatives("N", _ROLL_YAW_UNITS, "N", _ROLL_YAW_VARIABLES, "Iz", prime="'",
+                   note=" primed: (N + (Ixz/Iz) L) G")
 )
 
 LONGITUDINAL_STATES = ("u", "w", "q", "theta")

@@ -181,3 +181,20 @@ def test_excluding_a_derivative_removes_exactly_its_entry():
     diff = base.M - without.M
     assert [(i, j) for i in range(4) for j in range(4) if diff[i, j] != 0] == [(2, 1)]
     assert base.A == without.A and base.B == without.B
+
+
+def test_parameter_names_are_the_documented_stable_ones():
+    # These names are the public contract with aircraft files and hand-derivation checks:
+    # changing one is a breaking change, so it must show up here.
+    lon = ("Xu", "Xw", "Xwdot", "Xq", "Xde", "XdT", "Zu", "Zw", "Zwdot", "Zq", "Zde", "ZdT",
+           "Mu", "Mw", "Mwdot", "Mq", "Mde", "MdT", "U0", "W0", "theta0", "g")
+    side = ("Yv", "Yp", "Yr", "Yda", "Ydr")
+    primed = ("Lbeta", "Lp", "Lr", "Lda", "Ldr", "Nbeta", "Np", "Nr", "Nda", "Ndr")
+    reference = ("U0", "W0", "theta0", "g")
+    f = by_name()
+    assert f["longitudinal"].parameters == lon == f["longitudinal_extended"].parameters
+    assert f["lateral"].parameters == side + primed + reference
+    assert f["lateral_unprimed"].parameters == \
+        side + tuple(n + "_unprimed" for n in primed) + reference + ("Ix", "Iz", "Ixz")
+    assert f["longitudinal"].states == ("u", "w", "q", "theta")
+    assert f["lateral_extended"].states == ("beta", "p", "r", "phi", "psi", "y_E")
