@@ -1,0 +1,384 @@
+"""Named modes of motion of a small-perturbation model, identified by eigenvector content.
+
+numpy only (no scipy, no python-control): this is the path of ``smallpert modes``, which
+must start fast.
+
+Naming follows what each mode moves, measured in angle-like coordinates (speeds divided by
+the airspeed, rates divided by |λ|, angles as they are), not by frequency (Etkin & Reid,
+*Dynamics of Flight*, 3rd ed., §6.3 and §6.4 for the mode shapes):
+
+- longitudinal: the two roots whose eigenvectors carry the largest share of angle of attack
+  (w/V) are the short period, the other two the phugoid (oscillatory or split into two
+  real roots);
+- lateral: the two roots with the largest share of sideslip are the Dutch roll; of the
+  other two, a complex pair is the coupled roll-spiral "lateral phugoid", two real roots are
+  the roll (little heading change) and the spiral (mostly heading, ψ = r/λ);
+- states that only integrate (heading ψ, positions x_E, y_E, altitude h) give neutral modes
+  named after them when the matrix is block triangular, as these kinematic states make it.
+"""
+
+from __future__ import annotations
+
+import cmath
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+ComplexArray = npt.NDArray[np.complex128]
+
+LONGITUDINAL_DYNAMIC = ("u", "w", "q", "theta")
+LATERAL_DYNAMIC = ("beta", "p", "r", "phi")
+KINEMATIC_NAMES = {
+    "psi": "heading",
+    "h": "altitude",
+    "x_E": "along-track position",
+    "y_E": "cross-track position",
+}
+SPEEDS = ("u", "v", "w")
+RATES = ("p", "q", "r")
+POSITIONS = ("x_E", "y_E", "h")
+# A real part this small relative to the largest |eigenvalue| (floor 1/s) is neutral.
+NEUTRAL_TOLERANCE = 1e-12
+
+
+@dataclass(frozen=True)
+class ModeShape:
+    """A normalized eigenvector: each state's complex amplitude per unit of ``reference``.
+
+    ``components`` are in the states' own units (ft/s, rad, rad/s, ft) divided by the unit
+    of the reference state, whose amplitude is 1 with phase 0. The reference is the state
+    with the largest angle-like amplitude.
+    """
+
+    eigenvalue: complex
+    reference: str
+    components: dict[str, complex]
+
+    def magnitude(self, state: str) -> float:
+        """Return |component| of ``state`` (its unit per reference unit)."""
+        return abs(self.components[state])
+
+    def phase_degrees(self, state: str) -> float:
+        """Return the phase of ``state`` relative to the reference, in degrees."""
+        return math.degrees(cmath.phase(self.components[state]))
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode: its roots and the figures CR-2144 and handling-qualities work quote.
+
+    Attributes
+    ----------
+    name : str
+        "short period", "phugoid", "roll", "spiral", "dutch roll", "lateral phugoid",
+        "heading", "altitude", "along-track position", "cross-track position" or "mode k".
+    eigenvalues : tuple of complex
+        One real root, a conjugate pair (positive imaginary part first) or two real roots.
+    natural_frequency, damping_ratio : float or None
+        ω_n (rad/s) and ζ. A single real root λ has ω_n = |λ| and ζ = −sign(λ) (as
+        python-control's ``damp``); two real roots have ω_n = √(λ1·λ2), ζ = −(λ1+λ2)/(2ω_n).
+    time_constant : float or None
+        T = −1/λ (s) of a single real root (negative when divergent); None otherwise.
+    period : float or None
+        2π/ω_d (s) of an oscillatory mode.
+    time_to_half, time_to_double : float or None
+        ln 2/|σ| (s) of the slowest-decaying (convergent) or fastest-growing (divergent) root.
+    status : {"convergent", "divergent", "neutral"}
+    shapes : tuple of ModeShape
+        One per distinct eigenvector (one for a pair, one per real root).
+    """
+
+    name: str
+    eigenvalues: tuple[complex, ...]
+    natural_frequency: float | None
+    damping_ratio: float | None
+    time_constant: float | None
+    period: float | None
+    time_to_half: float | None
+    time_to_double: float | None
+    status: str
+    shapes: tuple[ModeShape, ...]
+
+    @property
+    def stable(self) -> bool:
+        """True when every root has a negative real part."""
+        return self.status == "convergent"
+
+    def to_json(self) -> dict:
+        """Return the record of ``smallpert modes --json`` (rad/s, s)."""
+        return {
+            "name": self.name,
+            "eigenvalues": [[z.real, z.imag] for z in self.eigenvalues],
+            "natural_frequency": self.natural_frequency,
+            "damping_ratio": self.damping_ratio,
+            "time_constant": self.time_constant,
+            "stable": self.stable,
+        }
+
+
+@dataclass(frozen=True)
+class ModeSet:
+    """The named modes of one model, fastest to slowest as identified."""
+
+    modes: tuple[Mode, ...]
+    states: tuple[str, ...]
+
+    def __iter__(self):
+        return iter(self.modes)
+
+    def __len__(self) -> int:
+        return len(self.modes)
+
+    def __getitem__(self, name: str) -> Mode:
+        for mode in self.modes:
+            if mode.name == name:
+                return mode
+        raise KeyError(f"no mode named {name!r}; modes: {', '.join(m.name for m in self)}")
+
+    def names(self) -> tuple[str, ...]:
+        """Return the mode names in order."""
+        return tuple(m.name for m in self.modes)
+
+    def to_json(self) -> list[dict]:
+        """Return the list of MODE records of ``smallpert modes --json``."""
+        return [m.to_json() for m in self.modes]
+
+    def table_rows(self) -> list[tuple[str, ...]]:
+        """Return display rows: name, roots, ω_n, ζ, period, T, t½ or t2, status."""
+        rows = []
+        for m in self.modes:
+            roots = ", ".join(_format_root(z) for z in m.eigenvalues if z.imag >= 0)
+            timing = (f"t½ {_fmt(m.time_to_half)}" if m.time_to_half is not None
+                      else f"t2 {_fmt(m.time_to_double)}" if m.time_to_double is not None
+                      else "")
+            rows.append((m.name, roots, _fmt(m.natural_frequency), _fmt(m.damping_ratio),
+                         _fmt(m.period), _fmt(m.time_constant), timing, m.status))
+        return rows
+
+    def to_markdown(self) -> str:
+        """Return the mode table as Markdown (units in the header)."""
+        header = ("| mode | roots (1/s) | ω_n (rad/s) | ζ | period (s) | T (s) "
+                  "| time to half/double (s) | status |\n|---|---|---|---|---|---|---|---|\n")
+        return header + "".join("| " + " | ".join(row) + " |\n" for row in self.table_rows())
+
+    def _repr_html_(self) -> str:
+        head = ("<tr><th>mode</th><th>roots (1/s)</th><th>ω<sub>n</sub> (rad/s)</th>"
+                "<th>ζ</th><th>period (s)</th><th>T (s)</th><th>t½ / t2 (s)</th>"
+                "<th>status</th></tr>")
+        body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in row) + "</tr>"
+                       for row in self.table_rows())
+        return f"<table>{head}{body}</table>"
+
+
+def _fmt(x: float | None) -> str:
+    return "" if x is None else f"{x:.4g}"
+
+
+def _format_root(z: complex) -> str:
+    return f"{z.real:.4g}" if z.imag == 0 else f"{z.real:.4g} ± {z.imag:.4g}j"
+
+
+def angle_scale(state: str, eigenvalue: complex, airspeed: float) -> float:
+    """Factor turning a state's amplitude into an angle-like amplitude (rad).
+
+    Speeds divide by V, rates by |λ| (q/λ = θ), positions multiply by |λ|/V.
+
+    Examples
+    --------
+    >>> angle_scale("u", -1.0, 300.0)
+    0.0033333333333333335
+    """
+    rate = max(abs(eigenvalue), 1e-12)
+    if state in SPEEDS:
+        return 1.0 / airspeed
+    if state in RATES:
+        return 1.0 / rate
+    if state in POSITIONS:
+        return rate / airspeed
+    return 1.0
+
+
+def identify_modes(
+    M: FloatArray,
+    A: FloatArray,
+    states: tuple[str, ...],
+    airspeed: float,
+) -> ModeSet:
+    """Return the named modes of M·ẋ = A·x.
+
+    Parameters
+    ----------
+    M, A : (n, n) arrays
+        Implicit-form matrices (generated ``matrices()`` output).
+    states : tuple of str
+        State names in order (the generated STATES).
+    airspeed : float
+        Reference airspeed V (ft/s), to compare speeds with angles.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> A = np.array([[-0.0737, 0.0631, -11.5, -32.15], [-0.204, -0.57, 286.7, -1.29],
+    ...               [0.000294, -0.00715, -0.404, 0.000392], [0, 0, 1, 0]])
+    >>> identify_modes(np.eye(4), A, ("u", "w", "q", "theta"), 286.9).names()
+    ('short period', 'phugoid')
+    """
+    a_tilde = np.linalg.solve(np.asarray(M, float), np.asarray(A, float))
+    states = tuple(states)
+    dynamic = [i for i, s in enumerate(states) if s not in KINEMATIC_NAMES]
+    kinematic = [i for i, s in enumerate(states) if s in KINEMATIC_NAMES]
+    scale = max(1.0, float(np.max(np.abs(a_tilde))))
+    decoupled = not kinematic or np.all(
+        np.abs(a_tilde[np.ix_(dynamic, kinematic)]) <= 1e-13 * scale)
+    if not decoupled:
+        dynamic, kinematic = list(range(len(states))), []
+    a_dd = a_tilde[np.ix_(dynamic, dynamic)]
+    eigenvalues, vectors = np.linalg.eig(a_dd)
+    full_vectors = _extend_vectors(a_tilde, dynamic, kinematic, eigenvalues, vectors)
+    dynamic_names = tuple(states[i] for i in dynamic)
+    groups = _name_dynamic(dynamic_names, eigenvalues, vectors, airspeed)
+    tolerance = NEUTRAL_TOLERANCE * max(1.0, float(np.max(np.abs(eigenvalues), initial=0.0)))
+    modes = [_make_mode(name, [eigenvalues[i] for i in idx],
+                        [full_vectors[:, i] for i in idx], states, airspeed, tolerance)
+             for name, idx in groups]
+    modes.extend(_kinematic_modes(a_tilde, kinematic, states, airspeed, tolerance))
+    return ModeSet(tuple(modes), states)
+
+
+def _extend_vectors(a_tilde, dynamic, kinematic, eigenvalues, vectors) -> ComplexArray:
+    """Complete dynamic eigenvectors with the kinematic states they drive.
+
+    For the block-triangular matrix [[A_dd, 0], [A_kd, A_kk]], x_k = (λI − A_kk)⁻¹·A_kd·x_d.
+    """
+    n = a_tilde.shape[0]
+    full = np.zeros((n, len(eigenvalues)), dtype=complex)
+    full[dynamic, :] = vectors
+    if kinematic:
+        a_kd = a_tilde[np.ix_(kinematic, dynamic)]
+        a_kk = a_tilde[np.ix_(kinematic, kinematic)]
+        for j, lam in enumerate(eigenvalues):
+            lhs = lam * np.eye(len(kinematic)) - a_kk
+            full[kinematic, j] = np.linalg.lstsq(lhs, a_kd @ vectors[:, j], rcond=None)[0]
+    return full
+
+
+def _units(eigenvalues: ComplexArray) -> list[tuple[int, ...]]:
+    """Group root indices into conjugate pairs and single real roots."""
+    used, units = set(), []
+    for i, lam in enumerate(eigenvalues):
+        if i in used:
+            continue
+        used.add(i)
+        if abs(lam.imag) > 0:
+            partner = min((j for j in range(len(eigenvalues)) if j not in used),
+                          key=lambda j: abs(eigenvalues[j] - lam.conjugate()))
+            used.add(partner)
+            units.append((i, partner) if lam.imag > 0 else (partner, i))
+        else:
+            units.append((i,))
+    return units
+
+
+def _share(names, vector, lam, airspeed, wanted, among) -> float:
+    """Fraction of the angle-like amplitude² of ``among`` states carried by ``wanted``."""
+    amplitude = {s: abs(vector[k]) * angle_scale(s, lam, airspeed) for k, s in enumerate(names)}
+    total = sum(amplitude[s] ** 2 for s in among if s in amplitude)
+    return amplitude.get(wanted, 0.0) ** 2 / total if total > 0 else 0.0
+
+
+def _best_pair(units, score) -> tuple[list, list]:
+    """Split units into a two-root group maximizing ``score`` and the rest."""
+    best = None
+    for k in (1, 2):
+        for chosen in itertools.combinations(units, k):
+            if sum(len(u) for u in chosen) != 2:
+                continue
+            rest = [u for u in units if u not in chosen]
+            value = np.mean([score(i) for u in chosen for i in u])
+            if best is None or value > best[0]:
+                best = (value, list(chosen), rest)
+    return best[1], best[2]
+
+
+def _name_dynamic(names, eigenvalues, vectors, airspeed) -> list[tuple[str, tuple[int, ...]]]:
+    """Return (name, root indices) groups for the dynamic (non-kinematic) roots."""
+    units = _units(eigenvalues)
+
+    def share(wanted, among):
+        return lambda i: _share(names, vectors[:, i], eigenvalues[i], airspeed, wanted, among)
+
+    flat = lambda group: tuple(i for u in group for i in u)  # noqa: E731
+    if set(names) == set(LONGITUDINAL_DYNAMIC) and len(eigenvalues) == 4:
+        short, phugoid = _best_pair(units, share("w", ("u", "w", "theta")))
+        return [("short period", flat(short)), ("phugoid", flat(phugoid))]
+    if set(names) == set(LATERAL_DYNAMIC) and len(eigenvalues) == 4:
+        dutch, rest = _best_pair(units, share("beta", ("beta", "phi", "r")))
+        if len(rest) == 1:
+            return [("lateral phugoid", flat(rest)), ("dutch roll", flat(dutch))]
+        heading = share("r", ("phi", "r"))
+        roll, spiral = sorted(rest, key=lambda u: heading(u[0]))
+        return [("roll", roll), ("dutch roll", flat(dutch)), ("spiral", spiral)]
+    return [(f"mode {k + 1}", u) for k, u in enumerate(units)]
+
+
+def _kinematic_modes(a_tilde, kinematic, states, airspeed, tolerance) -> list[Mode]:
+    """Neutral modes of integrator states, one per state, eigenvalue from A_kk's diagonal."""
+    if not kinematic:
+        return []
+    a_kk = a_tilde[np.ix_(kinematic, kinematic)]
+    triangular = np.allclose(np.triu(a_kk, 1), 0) or np.allclose(np.tril(a_kk, -1), 0)
+    eigenvalues = np.diag(a_kk).astype(complex) if triangular else np.linalg.eigvals(a_kk)
+    modes = []
+    for k, index in enumerate(kinematic):
+        vector = np.zeros(len(states), dtype=complex)
+        vector[index] = 1.0
+        modes.append(_make_mode(KINEMATIC_NAMES[states[index]], [eigenvalues[k]], [vector],
+                                states, airspeed, tolerance))
+    return modes
+
+
+def _make_mode(name, roots, vectors, states, airspeed, tolerance) -> Mode:
+    """Compute the figures of merit and normalized shapes of one mode."""
+    roots = [complex(z) for z in roots]
+    sigma = max(z.real for z in roots)
+    status = ("neutral" if abs(sigma) <= tolerance
+              else "divergent" if sigma > 0 else "convergent")
+    time_to_half = math.log(2) / -sigma if status == "convergent" else None
+    time_to_double = math.log(2) / sigma if status == "divergent" else None
+    omega = zeta = time_constant = period = None
+    if len(roots) == 1:
+        lam = roots[0].real
+        roots = [complex(lam, 0.0)]
+        if abs(lam) > tolerance:
+            omega, zeta, time_constant = abs(lam), -math.copysign(1.0, lam), -1.0 / lam
+        else:
+            omega = 0.0
+    elif roots[0].imag != 0:
+        omega = abs(roots[0])
+        zeta = -roots[0].real / omega if omega > 0 else None
+        period = 2 * math.pi / abs(roots[0].imag)
+    else:
+        product = roots[0].real * roots[1].real
+        if product > 0:
+            omega = math.sqrt(product)
+            zeta = -(roots[0].real + roots[1].real) / (2 * omega)
+    shapes = tuple(_shape(z, v, states, airspeed) for z, v in zip(roots, vectors)
+                   if z.imag >= 0)
+    return Mode(name, tuple(roots), omega, zeta, time_constant, period, time_to_half,
+                time_to_double, status, shapes)
+
+
+def _shape(lam, vector, states, airspeed) -> ModeShape:
+    """Normalize an eigenvector to its largest angle-like component (amplitude 1, phase 0)."""
+    # A rate is never the reference when its angle is a state (q = λθ would tie with θ).
+    angle_of = {"p": "phi", "q": "theta", "r": "psi"}
+    scaled = [0.0 if angle_of.get(s) in states else abs(vector[k]) * angle_scale(s, lam, airspeed)
+              for k, s in enumerate(states)]
+    reference = int(np.argmax(scaled))
+    components = {s: complex(vector[k] / vector[reference]) for k, s in enumerate(states)}
+    components[states[reference]] = 1.0 + 0.0j
+    return ModeShape(complex(lam), states[reference], components)

@@ -1,0 +1,607 @@
+"""Factored transfer functions of an implicit linear model, as CR-2144 prints them.
+
+A single-input single-output channel of M·ẋ = A·x + B·u, y = C·x + D·u is written
+
+    G(s) = K · ∏ N_i(s) / ∏ D_j(s)
+
+with K the high-frequency gain (the first non-zero Markov parameter) and each factor either
+``s``, a real first-order factor (s + 1/T) or a quadratic (s² + 2ζω·s + ω²): the form of the
+transfer-function tables of Heffley & Jewell, NASA CR-2144 (1972), Section III.
+
+Poles are the generalized eigenvalues of the pair (A, M); zeros are the finite transmission
+zeros, the generalized eigenvalues of the Rosenbrock system matrix
+[[A, B], [C, D]] − s·[[M, 0], [0, 0]] (Emami-Naeini & Van Dooren, Automatica 18, 1982).
+Neither comes from the roots of ``ss2tf`` polynomial coefficients, whose near-zero leading
+terms produce spurious large zeros.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+ComplexArray = npt.NDArray[np.complex128]
+
+# A root closer than this (relative to the largest |eigenvalue|, floor 1) to the origin is
+# printed as the factor s; a zero closer than this to a pole cancels it. Integrator states
+# (heading, position) give eigenvalues that are zero to rounding (~1e-16 relative).
+ORIGIN_TOLERANCE = 1e-10
+CANCEL_TOLERANCE = 1e-8
+# Markov parameters below this fraction of ||c||·||Ã||^(k-1)·||b̃|| count as zero.
+MARKOV_TOLERANCE = 1e-10
+
+
+@dataclass(frozen=True)
+class Factor:
+    """One factor of a factored polynomial: ``s``, ``(s + 1/T)`` or ``(s² + 2ζω·s + ω²)``.
+
+    Parameters
+    ----------
+    kind : {"s", "real", "quadratic"}
+    inverse_time_constant : float or None
+        1/T of a real factor (1/s); negative for a root in the right half plane.
+    damping_ratio, natural_frequency : float or None
+        ζ and ω (rad/s) of a quadratic factor.
+
+    Examples
+    --------
+    >>> Factor("quadratic", damping_ratio=0.5, natural_frequency=2.0).coefficients()
+    array([1., 2., 4.])
+    """
+
+    kind: Literal["s", "real", "quadratic"]
+    inverse_time_constant: float | None = None
+    damping_ratio: float | None = None
+    natural_frequency: float | None = None
+
+    def coefficients(self) -> FloatArray:
+        """Return the monic polynomial coefficients, highest power first."""
+        if self.kind == "s":
+            return np.array([1.0, 0.0])
+        if self.kind == "real":
+            return np.array([1.0, float(self.inverse_time_constant)])
+        zeta, omega = float(self.damping_ratio), float(self.natural_frequency)
+        return np.array([1.0, 2.0 * zeta * omega, omega**2])
+
+    def roots(self) -> ComplexArray:
+        """Return the roots of the factor (conjugate pair for a quadratic)."""
+        if self.kind == "s":
+            return np.array([0.0 + 0.0j])
+        if self.kind == "real":
+            return np.array([-float(self.inverse_time_constant) + 0.0j])
+        zeta, omega = float(self.damping_ratio), float(self.natural_frequency)
+        sigma, damped = -zeta * omega, omega * math.sqrt(max(0.0, 1.0 - zeta**2))
+        return np.array([sigma + 1j * damped, sigma - 1j * damped])
+
+    def evaluate(self, s: complex | ComplexArray) -> complex | ComplexArray:
+        """Evaluate the factor at complex frequencies ``s``."""
+        c = self.coefficients()
+        return np.polyval(c, s)
+
+    def label(self) -> str:
+        """Return the factor as CR-2144 writes it, e.g. ``(s + 1.86)``."""
+        if self.kind == "s":
+            return "s"
+        if self.kind == "real":
+            a = float(self.inverse_time_constant)
+            return f"(s {'+' if a >= 0 else '-'} {abs(a):.4g})"
+        return f"[ζ={self.damping_ratio:.4g}, ω={self.natural_frequency:.4g}]"
+
+
+def factors_from_roots(roots: ComplexArray, scale: float = 1.0) -> tuple[Factor, ...]:
+    """Group roots into ``s``, real and quadratic factors, in ascending |root| order.
+
+    Parameters
+    ----------
+    roots : array of complex
+        Roots of a real polynomial (complex ones in conjugate pairs).
+    scale : float
+        Magnitude against which "zero" and "real" are judged (the largest |eigenvalue|).
+
+    Examples
+    --------
+    >>> [f.kind for f in factors_from_roots(np.array([0, -2, -1 + 1j, -1 - 1j]))]
+    ['s', 'quadratic', 'real']
+    """
+    scale = max(1.0, float(scale))
+    factors: list[tuple[float, Factor]] = []
+    upper = [r for r in roots if r.imag > ORIGIN_TOLERANCE * scale + 1e-12 * abs(r)]
+    for r in roots:
+        magnitude = abs(r)
+        if magnitude <= ORIGIN_TOLERANCE * scale:
+            factors.append((0.0, Factor("s")))
+        elif abs(r.imag) <= ORIGIN_TOLERANCE * scale + 1e-12 * magnitude:
+            factors.append((magnitude, Factor("real", inverse_time_constant=-float(r.real))))
+    for r in upper:
+        omega = float(abs(r))
+        zeta = float(-r.real / omega)
+        factors.append((omega, Factor("quadratic", damping_ratio=zeta, natural_frequency=omega)))
+    factors.sort(key=lambda item: item[0])
+    return tuple(f for _, f in factors)
+
+
+@dataclass(frozen=True)
+class FactoredTransferFunction:
+    """A SISO transfer function ``gain · ∏ zeros / ∏ poles`` in CR-2144's factored form.
+
+    Attributes
+    ----------
+    input, output : str
+        Signal names (e.g. ``"delta_e"``, ``"theta"``).
+    gain : float
+        High-frequency gain K: the leading numerator coefficient over a monic denominator.
+    zeros, poles : tuple of Factor
+        Numerator and denominator factors after cancelling coincident pole-zero pairs.
+    cancelled : tuple of complex
+        Roots removed from both (uncontrollable or unobservable modes, e.g. a position state).
+    input_unit, output_unit : str
+
+    Examples
+    --------
+    >>> g = FactoredTransferFunction("u", "y", 2.0, (), (Factor("real", 1.0),))
+    >>> complex(g(0.0))
+    (2+0j)
+    """
+
+    input: str
+    output: str
+    gain: float
+    zeros: tuple[Factor, ...]
+    poles: tuple[Factor, ...]
+    cancelled: tuple[complex, ...] = ()
+    input_unit: str = ""
+    output_unit: str = ""
+    all_poles: tuple[complex, ...] = field(default=(), repr=False)
+
+    def zero_roots(self) -> ComplexArray:
+        """Return the zeros as complex numbers."""
+        return _roots(self.zeros)
+
+    def pole_roots(self) -> ComplexArray:
+        """Return the poles as complex numbers."""
+        return _roots(self.poles)
+
+    def __call__(self, s: complex | ComplexArray) -> complex | ComplexArray:
+        """Evaluate G(s) from the factors (no polynomial expansion)."""
+        value = self.gain * np.ones_like(np.asarray(s, dtype=complex))
+        for f in self.zeros:
+            value = value * f.evaluate(s)
+        for f in self.poles:
+            value = value / f.evaluate(s)
+        return value
+
+    def frequency_response(self, omega: FloatArray) -> ComplexArray:
+        """Return G(jω) at angular frequencies ``omega`` (rad/s)."""
+        return np.asarray(self(1j * np.asarray(omega, dtype=float)))
+
+    def dc_gain(self) -> float:
+        """Return G(0), ``inf`` when a pole sits at the origin (a zero there gives 0)."""
+        n_s = sum(f.kind == "s" for f in self.poles) - sum(f.kind == "s" for f in self.zeros)
+        if self.gain == 0.0:
+            return 0.0
+        if n_s > 0:
+            return math.inf
+        if n_s < 0:
+            return 0.0
+        value = self.gain
+        for f in self.zeros:
+            if f.kind != "s":
+                value *= float(f.evaluate(0.0))
+        for f in self.poles:
+            if f.kind != "s":
+                value /= float(f.evaluate(0.0))
+        return float(value)
+
+    def numerator(self) -> FloatArray:
+        """Return the expanded numerator coefficients (for display and partial fractions)."""
+        return self.gain * _expand(self.zeros)
+
+    def denominator(self) -> FloatArray:
+        """Return the expanded monic denominator coefficients."""
+        return _expand(self.poles)
+
+    def __str__(self) -> str:
+        num = " ".join(f.label() for f in self.zeros) or "1"
+        den = " ".join(f.label() for f in self.poles) or "1"
+        return f"{self.output}/{self.input} = {self.gain:.6g} · {num} / {den}"
+
+    def to_latex(self) -> str:
+        """Return G(s) as a LaTeX fraction of factors."""
+        num = "".join(_latex_factor(f) for f in self.zeros) or "1"
+        den = "".join(_latex_factor(f) for f in self.poles) or "1"
+        out, inp = _latex_symbol(self.output), _latex_symbol(self.input)
+        return rf"\frac{{{out}}}{{{inp}}}(s) = {self.gain:.6g}\,\frac{{{num}}}{{{den}}}"
+
+    def _repr_latex_(self) -> str:
+        return f"$${self.to_latex()}$$"
+
+    def _repr_html_(self) -> str:
+        rows = "".join(
+            f"<tr><td>{where}</td><td>{_html_factor(f)}</td></tr>"
+            for where, group in (("numerator", self.zeros), ("denominator", self.poles))
+            for f in group
+        )
+        return (
+            f"<table><caption>{self.output}/{self.input} "
+            f"[{self.output_unit} per {self.input_unit}], gain {self.gain:.6g}</caption>"
+            f"<tr><th>part</th><th>factor</th></tr>{rows}</table>"
+        )
+
+    def to_dict(self) -> dict:
+        """Return a JSON-ready dict: gain and factor lists in CR-2144's terms."""
+        return {
+            "input": self.input,
+            "output": self.output,
+            "input_unit": self.input_unit,
+            "output_unit": self.output_unit,
+            "gain": self.gain,
+            "numerator": [_factor_dict(f) for f in self.zeros],
+            "denominator": [_factor_dict(f) for f in self.poles],
+            "cancelled": [[z.real, z.imag] for z in self.cancelled],
+            "dc_gain": _json_number(self.dc_gain()),
+        }
+
+
+def _roots(factors: tuple[Factor, ...]) -> ComplexArray:
+    if not factors:
+        return np.zeros(0, dtype=complex)
+    return np.concatenate([f.roots() for f in factors])
+
+
+def _expand(factors: tuple[Factor, ...]) -> FloatArray:
+    poly = np.array([1.0])
+    for f in factors:
+        poly = np.polymul(poly, f.coefficients())
+    return poly
+
+
+def _json_number(x: float) -> float | None:
+    return None if not math.isfinite(x) else float(x)
+
+
+def _factor_dict(f: Factor) -> dict:
+    if f.kind == "s":
+        return {"kind": "s"}
+    if f.kind == "real":
+        return {"kind": "real", "inverse_time_constant": f.inverse_time_constant}
+    return {
+        "kind": "quadratic",
+        "damping_ratio": f.damping_ratio,
+        "natural_frequency": f.natural_frequency,
+    }
+
+
+_GREEK = {"theta": r"\theta", "alpha": r"\alpha", "gamma": r"\gamma", "beta": r"\beta",
+          "phi": r"\phi", "psi": r"\psi", "delta_e": r"\delta_e", "delta_T": r"\delta_T",
+          "delta_a": r"\delta_a", "delta_r": r"\delta_r", "x_E": "x_E", "y_E": "y_E"}
+
+
+def _latex_symbol(name: str) -> str:
+    return _GREEK.get(name, name)
+
+
+def _latex_factor(f: Factor) -> str:
+    if f.kind == "s":
+        return "s"
+    if f.kind == "real":
+        a = float(f.inverse_time_constant)
+        return rf"\left(s {'+' if a >= 0 else '-'} {abs(a):.4g}\right)"
+    two_zw = 2 * f.damping_ratio * f.natural_frequency
+    return (rf"\left(s^2 {'+' if two_zw >= 0 else '-'} {abs(two_zw):.4g}\,s + "
+            rf"{f.natural_frequency**2:.4g}\right)")
+
+
+def _html_factor(f: Factor) -> str:
+    if f.kind == "s":
+        return "s"
+    if f.kind == "real":
+        return f"s + 1/T, 1/T = {f.inverse_time_constant:.4g} 1/s"
+    return f"s² + 2ζω·s + ω², ζ = {f.damping_ratio:.4g}, ω = {f.natural_frequency:.4g} rad/s"
+
+
+def implicit_poles(M: FloatArray, A: FloatArray) -> ComplexArray:
+    """Return the poles of M·ẋ = A·x: the generalized eigenvalues of the pair (A, M).
+
+    Examples
+    --------
+    >>> implicit_poles(np.diag([1.0, 2.0]), np.diag([-1.0, -4.0])).real
+    array([-1., -2.])
+    """
+    from scipy.linalg import eigvals
+
+    return np.asarray(eigvals(A, M), dtype=complex)
+
+
+def markov_parameters(
+    M: FloatArray, A: FloatArray, b: FloatArray, c: FloatArray, d: float
+) -> FloatArray:
+    """Return h_0 = d and h_k = c·Ã^(k−1)·b̃ (k = 1..n), Ã = M⁻¹A, b̃ = M⁻¹b.
+
+    Examples
+    --------
+    >>> markov_parameters(np.eye(1), -np.eye(1), np.ones(1), np.ones(1), 0.0)
+    array([0., 1.])
+    """
+    a_tilde = np.linalg.solve(M, A)
+    vector = np.linalg.solve(M, b)
+    h = [float(d)]
+    for _ in range(A.shape[0]):
+        h.append(float(c @ vector))
+        vector = a_tilde @ vector
+    return np.array(h)
+
+
+def relative_degree(
+    M: FloatArray, A: FloatArray, b: FloatArray, c: FloatArray, d: float
+) -> tuple[int | None, float]:
+    """Return (r, K): the index of the first non-zero Markov parameter and its value.
+
+    ``r`` is None when every Markov parameter vanishes (G ≡ 0).
+
+    Examples
+    --------
+    >>> relative_degree(np.eye(2), np.array([[0., 1.], [-1., -1.]]),
+    ...                 np.array([0., 1.]), np.array([1., 0.]), 0.0)[0]
+    2
+    """
+    h = markov_parameters(M, A, b, c, d)
+    if h[0] != 0.0:
+        return 0, float(h[0])
+    a_norm = np.linalg.norm(np.linalg.solve(M, A), 2)
+    scale = np.linalg.norm(c) * np.linalg.norm(np.linalg.solve(M, b))
+    for k in range(1, len(h)):
+        if abs(h[k]) > MARKOV_TOLERANCE * scale * max(1.0, a_norm) ** (k - 1):
+            return k, float(h[k])
+    return None, 0.0
+
+
+def transmission_zeros(
+    M: FloatArray, A: FloatArray, b: FloatArray, c: FloatArray, d: float
+) -> ComplexArray:
+    """Return the finite transmission zeros of a SISO channel of M·ẋ = A·x + b·u, y = c·x + d·u.
+
+    The zeros are the finite generalized eigenvalues of the Rosenbrock pencil
+    ([[A, b], [c, d]], [[M, 0], [0, 0]]); the n − r of smallest magnitude are kept, r being
+    the relative degree, so the infinite eigenvalues never leak in as huge "zeros".
+
+    Examples
+    --------
+    >>> A = np.array([[0., 1.], [-2., -3.]]); b = np.array([0., 1.])
+    >>> transmission_zeros(np.eye(2), A, b, np.array([1., 1.]), 0.0).real
+    array([-1.])
+    """
+    from scipy.linalg import eig, matrix_balance
+
+    n = A.shape[0]
+    r, _ = relative_degree(M, A, b, c, d)
+    if r is None:
+        return np.zeros(0, dtype=complex)
+    # Zeros are invariant under input/output scaling and state similarity; scaling b and c
+    # to unit norm and balancing the states (exact powers of two) keeps a thrust channel
+    # (b ~ 1e-4) beside U0 ~ 300 ft/s from losing digits in the QZ iteration.
+    b_norm, c_norm = np.linalg.norm(b), np.linalg.norm(c)
+    b, c, d = b / b_norm, c / c_norm, float(d) / (b_norm * c_norm)
+    _, (state_scale, _) = matrix_balance(np.linalg.solve(M, A), permute=False, separate=True)
+    A = A * state_scale[np.newaxis, :] / state_scale[:, np.newaxis]
+    M = M * state_scale[np.newaxis, :] / state_scale[:, np.newaxis]
+    b, c = b / state_scale, c * state_scale
+    pencil_a = np.block([[A, b.reshape(n, 1)], [c.reshape(1, n), np.array([[float(d)]])]])
+    pencil_b = np.zeros((n + 1, n + 1))
+    pencil_b[:n, :n] = M
+    alpha, beta = eig(pencil_a, pencil_b, right=False, homogeneous_eigvals=True)
+    # Order by |λ| = |α/β| without dividing by a zero β.
+    order = np.argsort(-np.abs(beta) / np.maximum(np.abs(alpha), np.finfo(float).tiny))
+    keep = order[: n - r]
+    zeros = alpha[keep] / beta[keep]
+    return _conjugate_clean(zeros)
+
+
+def _conjugate_clean(roots: ComplexArray) -> ComplexArray:
+    """Make nearly real roots exactly real (they come from a real pencil)."""
+    roots = np.asarray(roots, dtype=complex).copy()
+    for i, z in enumerate(roots):
+        if abs(z.imag) <= 1e-12 * max(1.0, abs(z)):
+            roots[i] = z.real
+    return roots
+
+
+def factor_channel(
+    M: FloatArray,
+    A: FloatArray,
+    b: FloatArray,
+    c: FloatArray,
+    d: float,
+    *,
+    input_name: str = "u",
+    output_name: str = "y",
+    input_unit: str = "",
+    output_unit: str = "",
+) -> FactoredTransferFunction:
+    """Return the factored transfer function of one channel of an implicit model.
+
+    Examples
+    --------
+    >>> A = np.array([[0., 1.], [-4., -2.]]); b = np.array([0., 1.])
+    >>> g = factor_channel(np.eye(2), A, b, np.array([1., 0.]), 0.0)
+    >>> g.gain, float(g.poles[0].natural_frequency), float(g.poles[0].damping_ratio)
+    (1.0, 2.0, 0.5)
+    """
+    poles = implicit_poles(M, A)
+    scale = float(np.max(np.abs(poles))) if poles.size else 1.0
+    _, gain = relative_degree(M, A, b, c, d)
+    zeros = transmission_zeros(M, A, b, c, d) if gain != 0.0 else np.zeros(0, complex)
+    remaining_poles = list(poles)
+    kept_zeros, cancelled = [], []
+    tolerance = CANCEL_TOLERANCE * max(1.0, scale)
+    for z in zeros:
+        distances = [abs(z - p) for p in remaining_poles]
+        if distances and min(distances) <= tolerance:
+            cancelled.append(complex(remaining_poles.pop(int(np.argmin(distances)))))
+        else:
+            kept_zeros.append(z)
+    return FactoredTransferFunction(
+        input=input_name,
+        output=output_name,
+        gain=float(gain),
+        zeros=factors_from_roots(np.array(kept_zeros, dtype=complex), scale),
+        poles=factors_from_roots(np.array(remaining_poles, dtype=complex), scale),
+        cancelled=tuple(cancelled),
+        input_unit=input_unit,
+        output_unit=output_unit,
+        all_poles=tuple(complex(p) for p in poles),
+    )
+
+
+@dataclass(frozen=True)
+class Check:
+    """One consistency check: what was compared, the worst discrepancy and its tolerance."""
+
+    name: str
+    passed: bool
+    error: float | None
+    tolerance: float
+    detail: str = ""
+
+    def to_dict(self) -> dict:
+        """Return a JSON-ready dict."""
+        return {"name": self.name, "passed": self.passed, "error": self.error,
+                "tolerance": self.tolerance, "detail": self.detail}
+
+
+def check_channel(
+    tf: FactoredTransferFunction,
+    M: FloatArray,
+    A: FloatArray,
+    b: FloatArray,
+    c: FloatArray,
+    d: float,
+    *,
+    frequency_tolerance: float = 1e-9,
+) -> tuple[Check, ...]:
+    """Run the three consistency checks of a factored transfer function against its model.
+
+    1. poles (uncancelled plus cancelled) equal eig(M⁻¹A) (numpy, a second eigen-solver);
+    2. the DC gain equals −c·A⁻¹·b + d where it is finite and A is invertible;
+    3. G(jω) from the factors equals c·(jωM − A)⁻¹·b + d to ``frequency_tolerance`` relative.
+
+    Examples
+    --------
+    >>> A = np.array([[0., 1.], [-4., -2.]]); b = np.array([0., 1.]); c = np.array([1., 0.])
+    >>> all(k.passed for k in check_channel(factor_channel(np.eye(2), A, b, c, 0.0),
+    ...                                       np.eye(2), A, b, c, 0.0))
+    True
+    """
+    eigenvalues = np.linalg.eigvals(np.linalg.solve(M, A))
+    tf_poles = np.concatenate([tf.pole_roots(), np.array(tf.cancelled, dtype=complex)])
+    scale = max(1.0, float(np.max(np.abs(eigenvalues))))
+    pole_error = _matching_distance(tf_poles, eigenvalues) / scale
+    checks = [Check("poles = eig(M^-1 A)", pole_error <= 1e-9, pole_error, 1e-9,
+                    "largest distance between matched roots, relative to the largest |pole|")]
+
+    omega = check_frequencies(eigenvalues)
+    direct = np.array([c @ np.linalg.solve(1j * w * M - A, b) + d for w in omega])
+    factored_dc = tf.dc_gain()
+    if not math.isfinite(factored_dc):
+        checks.append(Check("DC gain = -C A^-1 B + D", True, None, 1e-9,
+                            "not applicable: pole at the origin (DC gain infinite)"))
+    elif np.linalg.cond(A) > 1e12:
+        checks.append(Check("DC gain = -C A^-1 B + D", True, None, 1e-9,
+                            "not applicable: A is singular (integrator state cancelled)"))
+    else:
+        state_space_dc = float(-c @ np.linalg.solve(A, b) + d)
+        # A zero at the origin makes the DC gain exactly 0 in factored form; the state space
+        # gives rounding noise then, judged against the size of G(jω) over the band.
+        reference = abs(state_space_dc) if factored_dc != 0.0 else float(np.max(np.abs(direct)))
+        error = abs(factored_dc - state_space_dc) / max(reference, 1e-300)
+        checks.append(Check("DC gain = -C A^-1 B + D", error <= 1e-9, error, 1e-9,
+                            f"factored {factored_dc:.10g}, state space {state_space_dc:.10g}"))
+
+    factored = tf.frequency_response(omega)
+    worst = float(np.max(np.abs(factored - direct) / np.maximum(np.abs(direct), 1e-300)))
+    if tf.gain == 0.0:
+        worst = float(np.max(np.abs(direct)))
+    checks.append(Check("factored G(jw) = C (jwM - A)^-1 B + D", worst <= frequency_tolerance,
+                        worst, frequency_tolerance,
+                        f"largest relative difference at {omega.size} frequencies "
+                        f"{omega[0]:.3g}..{omega[-1]:.3g} rad/s"))
+    return tuple(checks)
+
+
+def check_frequencies(poles: ComplexArray, count: int = 41) -> FloatArray:
+    """Return sample frequencies (rad/s) spanning a decade either side of the poles.
+
+    Examples
+    --------
+    >>> check_frequencies(np.array([-1.0, -10.0]), 3).round(3)
+    array([  0.1  ,   3.162, 100.   ])
+    """
+    magnitudes = np.abs(poles[np.abs(poles) > 0]) if poles.size else np.array([1.0])
+    low = float(np.min(magnitudes)) / 10 if magnitudes.size else 0.1
+    high = float(np.max(magnitudes)) * 10 if magnitudes.size else 10.0
+    return np.logspace(np.log10(low), np.log10(high), count)
+
+
+def _matching_distance(a: ComplexArray, b: ComplexArray) -> float:
+    """Largest distance after greedy nearest matching of two root sets (inf if sizes differ)."""
+    if a.size != b.size:
+        return math.inf
+    remaining = list(b)
+    worst = 0.0
+    for x in sorted(a, key=lambda z: -abs(z)):
+        distances = [abs(x - y) for y in remaining]
+        i = int(np.argmin(distances))
+        worst = max(worst, distances[i])
+        remaining.pop(i)
+    return worst
+
+
+def transfer_function(model, input_name: str, output_name: str) -> FactoredTransferFunction:
+    """Return the factored transfer function output/input of a :class:`LinearModel`.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import longitudinal_system
+    >>> g = transfer_function(longitudinal_system(load_aircraft("f104a").condition()),
+    ...                       "delta_e", "theta")
+    >>> [f.kind for f in g.poles]
+    ['quadratic', 'quadratic']
+    """
+    b, c, d = model.channel(input_name, output_name)
+    return factor_channel(model.M, model.A, b, c, d, input_name=input_name,
+                          output_name=output_name, input_unit=model.units.get(input_name, ""),
+                          output_unit=model.units.get(output_name, ""))
+
+
+def check_transfer_function(model, tf: FactoredTransferFunction) -> tuple[Check, ...]:
+    """Run :func:`check_channel` for a transfer function of ``model``.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import lateral_system
+    >>> m = lateral_system(load_aircraft("f104a").condition())
+    >>> all(k.passed for k in check_transfer_function(m, transfer_function(m, "delta_a", "phi")))
+    True
+    """
+    b, c, d = model.channel(tf.input, tf.output)
+    return check_channel(tf, model.M, model.A, b, c, d)
+
+
+def to_control(tf: FactoredTransferFunction):
+    """Return a python-control ``TransferFunction`` with the signal names of ``tf``.
+
+    Examples
+    --------
+    >>> g = FactoredTransferFunction("u", "y", 2.0, (), (Factor("real", 1.0),))
+    >>> to_control(g).output_labels
+    ['y']
+    """
+    import control
+
+    return control.tf(tf.numerator(), tf.denominator(), inputs=[tf.input], outputs=[tf.output])

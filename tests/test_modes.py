@@ -1,0 +1,155 @@
+"""Mode naming by eigenvector content and the figures of each mode."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import f104a_fc1_equations as fc1
+from analysis.modes import identify_modes
+
+
+def _lateral():
+    M, A, _ = fc1.lateral()
+    return identify_modes(M, A, fc1.LATERAL_STATES, fc1.V)
+
+
+def _longitudinal(A=None):
+    M, A0, _ = fc1.longitudinal()
+    return identify_modes(M, A0 if A is None else A, fc1.LONGITUDINAL_STATES, fc1.V)
+
+
+def test_fc1_lateral_modes_match_cr2144():
+    # CR-2144 Table III-8 via the reference file; tolerances are the issue's (the published
+    # figures have three digits; the spiral root is ill-conditioned, hence ±50%).
+    modes = _lateral()
+    assert modes.names() == ("roll", "dutch roll", "spiral")
+    roll, dutch, spiral = modes["roll"], modes["dutch roll"], modes["spiral"]
+    assert -1.0 / roll.time_constant == pytest.approx(-1.86, rel=0.005)
+    assert dutch.natural_frequency == pytest.approx(2.10, rel=0.005)
+    assert dutch.damping_ratio == pytest.approx(-0.0345, rel=0.03)
+    assert 1.0 / spiral.time_constant == pytest.approx(-0.000594, rel=0.5)
+    for mode in (dutch, spiral):
+        assert mode.status == "divergent" and not mode.stable
+        assert mode.time_to_double == pytest.approx(math.log(2) / mode.eigenvalues[0].real)
+        assert mode.time_to_half is None
+    assert roll.stable and roll.time_to_half == pytest.approx(math.log(2) * roll.time_constant)
+
+
+def test_fc1_longitudinal_modes_against_independent_quartic():
+    # Independent computation: roots of the characteristic quartic det(sM − A) = 0 via
+    # np.poly/np.roots on the typed matrices; the faster pair is the short period here.
+    M, A, _ = fc1.longitudinal()
+    roots = np.roots(np.poly(np.linalg.solve(M, A)))
+    upper = sorted((r for r in roots if r.imag > 0), key=abs)
+    expected = {"phugoid": upper[0], "short period": upper[1]}
+    modes = _longitudinal()
+    for name, root in expected.items():
+        mode = modes[name]
+        assert mode.natural_frequency == pytest.approx(abs(root), rel=1e-9)
+        assert mode.damping_ratio == pytest.approx(-root.real / abs(root), rel=1e-9)
+    # The values the tabulated derivatives give (reference file, "recomputed" column,
+    # three digits): short period 0.323 / 1.508, phugoid 0.239 / 0.152.
+    assert modes["short period"].damping_ratio == pytest.approx(0.323, abs=6e-4)
+    assert modes["short period"].natural_frequency == pytest.approx(1.508, abs=6e-4)
+    assert modes["phugoid"].damping_ratio == pytest.approx(0.239, abs=6e-4)
+    assert modes["phugoid"].natural_frequency == pytest.approx(0.152, abs=6e-4)
+    assert modes["phugoid"].period == pytest.approx(2 * math.pi / upper[0].imag)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_naming_survives_shuffled_state_order(seed):
+    # Permuting the states permutes eig's output order; names and roots must not change.
+    rng = np.random.default_rng(seed)
+    for matrices, states in ((fc1.lateral, fc1.LATERAL_STATES),
+                             (fc1.longitudinal, fc1.LONGITUDINAL_STATES)):
+        M, A, _ = matrices()
+        reference = identify_modes(M, A, states, fc1.V)
+        order = rng.permutation(len(states))
+        shuffled = identify_modes(M[np.ix_(order, order)], A[np.ix_(order, order)],
+                                  tuple(states[i] for i in order), fc1.V)
+        assert set(shuffled.names()) == set(reference.names())
+        for mode in reference:
+            other = shuffled[mode.name]
+            assert np.allclose(sorted(other.eigenvalues, key=lambda z: (z.real, z.imag)),
+                               sorted(mode.eigenvalues, key=lambda z: (z.real, z.imag)))
+
+
+def test_split_phugoid_faster_than_the_short_period():
+    # Xu = −3 1/s (heavy speed damping) splits the phugoid into two real roots, one of them
+    # (≈ −3) faster than the short period (|λ| ≈ 1.5): ordering by frequency would misname it.
+    M, A, _ = fc1.longitudinal()
+    A = A.copy()
+    A[0, 0] = -3.0
+    modes = _longitudinal(A)
+    phugoid, short = modes["phugoid"], modes["short period"]
+    assert all(z.imag == 0 for z in phugoid.eigenvalues) and len(phugoid.eigenvalues) == 2
+    assert max(abs(z) for z in phugoid.eigenvalues) > short.natural_frequency
+    assert short.eigenvalues[0].imag != 0
+    assert phugoid.period is None and phugoid.time_constant is None
+    product = phugoid.eigenvalues[0].real * phugoid.eigenvalues[1].real
+    assert phugoid.natural_frequency == pytest.approx(math.sqrt(product))
+    assert phugoid.damping_ratio > 1.0
+
+
+def test_coupled_roll_spiral_is_a_lateral_phugoid():
+    # Weak roll damping (L'p = −0.018) with strong dihedral couples roll and spiral into one
+    # oscillation; found by a seeded search over the FC1 derivatives. Its eigenvector has
+    # little sideslip (|β/φ| ≈ 0.01), the Dutch roll's much more.
+    M, A, _ = fc1.lateral()
+    A = A.copy()
+    A[1, :3] = [-12.2, -0.018, 0.13]
+    A[2, :3] = [2.598, 0.126, -0.319]
+    modes = identify_modes(M, A, fc1.LATERAL_STATES, fc1.V)
+    assert set(modes.names()) == {"lateral phugoid", "dutch roll"}
+    lat, dutch = modes["lateral phugoid"], modes["dutch roll"]
+    assert lat.shapes[0].magnitude("beta") < 0.1 * dutch.shapes[0].magnitude("beta")
+    assert lat.natural_frequency < dutch.natural_frequency  # content, consistent with ω
+    assert lat.status == "divergent"
+
+
+def test_kinematic_states_give_named_neutral_modes():
+    M, A, _ = fc1.lateral_extended()
+    modes = identify_modes(M, A, fc1.LATERAL_STATES + ("psi",), fc1.V)
+    heading = modes["heading"]
+    assert heading.status == "neutral" and not heading.stable
+    assert heading.eigenvalues == (0j,)
+    assert heading.time_to_half is None and heading.time_to_double is None
+    # The Dutch roll moves heading too: |ψ| in its shape comes from ψ̇ = r/cos θ0.
+    dutch = modes["dutch roll"]
+    shape = dutch.shapes[0]
+    lam = dutch.eigenvalues[0]
+    expected = shape.components["r"] / (lam * math.cos(fc1.THETA0))
+    assert abs(shape.components["psi"] - expected) <= 1e-9 * abs(expected)
+
+
+def test_mode_shapes_are_normalized_to_an_angle():
+    modes = _longitudinal()
+    shape = modes["phugoid"].shapes[0]
+    assert shape.reference == "theta"
+    assert shape.components["theta"] == 1.0
+    # q = λ·θ in any eigenvector.
+    assert abs(shape.components["q"] - modes["phugoid"].eigenvalues[0]) < 1e-12
+    assert modes["short period"].shapes[0].reference in ("w", "theta")
+
+
+def test_json_record_has_exactly_the_issue_keys():
+    record = _lateral()["spiral"].to_json()
+    assert set(record) == {"name", "eigenvalues", "natural_frequency", "damping_ratio",
+                           "time_constant", "stable"}
+    assert record["stable"] is False
+    assert record["time_constant"] < 0  # divergent: T = −1/λ < 0, as CR-2144's 1/T_S < 0
+
+
+def test_modes_module_imports_numpy_only():
+    # The `smallpert modes` fast path must not pay for scipy, control or matplotlib.
+    code = ("import sys, analysis.modes; "
+            "print(sorted(m for m in ('scipy', 'control', 'matplotlib', 'sympy') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"

@@ -1,0 +1,148 @@
+"""Factored transfer functions: poles, transmission zeros, gain, and the three checks."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import mpmath
+import numpy as np
+import pytest
+
+import f104a_fc1_equations as fc1
+from analysis.transfer import (
+    Factor,
+    FactoredTransferFunction,
+    check_channel,
+    factor_channel,
+    factors_from_roots,
+    transmission_zeros,
+)
+
+
+def _companion(numerator, denominator):
+    """Controllable canonical form of numerator/denominator (highest power first, monic)."""
+    n = len(denominator) - 1
+    A = np.zeros((n, n))
+    A[:-1, 1:] = np.eye(n - 1)
+    A[-1, :] = -np.asarray(denominator[:0:-1], dtype=float)
+    b = np.zeros(n)
+    b[-1] = 1.0
+    c = np.zeros(n)
+    c[: len(numerator)] = numerator[::-1]  # ascending coefficients b0, b1, ...
+    return A, b, c
+
+
+def test_known_transfer_function_is_recovered_in_cr2144_form():
+    # G(s) = 2 (s + 3) / ((s + 1)(s² + 2·0.5·2 s + 4)): factors chosen by hand.
+    den = np.polymul([1.0, 1.0], [1.0, 2.0, 4.0])
+    A, b, c = _companion([2.0, 6.0], den)
+    g = factor_channel(np.eye(3), A, b, c, 0.0)
+    assert g.gain == pytest.approx(2.0, rel=1e-12)
+    assert [f.kind for f in g.zeros] == ["real"]
+    assert g.zeros[0].inverse_time_constant == pytest.approx(3.0, rel=1e-10)
+    kinds = {f.kind: f for f in g.poles}
+    assert kinds["real"].inverse_time_constant == pytest.approx(1.0, rel=1e-10)
+    assert kinds["quadratic"].damping_ratio == pytest.approx(0.5, rel=1e-10)
+    assert kinds["quadratic"].natural_frequency == pytest.approx(2.0, rel=1e-10)
+
+
+def test_implicit_mass_matrix_gives_the_same_factors():
+    # M·ẋ = (M·A)·x + (M·b)·u is the same system as ẋ = A·x + b·u for any invertible M.
+    rng = np.random.default_rng(7)
+    A, b, c = _companion([2.0, 6.0], np.polymul([1.0, 1.0], [1.0, 2.0, 4.0]))
+    M = np.eye(3) + 0.3 * rng.standard_normal((3, 3))
+    g = factor_channel(M, M @ A, M @ b, c, 0.0)
+    assert g.gain == pytest.approx(2.0, rel=1e-10)
+    assert g.zeros[0].inverse_time_constant == pytest.approx(3.0, rel=1e-9)
+
+
+def test_thrust_channel_zeros_match_high_precision_roots():
+    # w/δT of FC1 has b ~ 1e-4 beside U0 ~ 287 ft/s; the unscaled pencil loses ~8 digits.
+    # Reference: roots of G(s) found by mpmath at 40 digits (independent of the pencil).
+    M, A, B = fc1.longitudinal()
+    b, c = B[:, 1], np.array([0.0, 1.0, 0.0, 0.0])
+    zeros = np.sort_complex(transmission_zeros(M, A, b, c, 0.0))
+    mpmath.mp.dps = 40
+    Mm, Am, bm = (mpmath.matrix(x.tolist()) for x in (M, A, b))
+
+    def g(s):
+        return mpmath.lu_solve(s * Mm - Am, bm)[1]
+
+    for z in zeros:
+        exact = complex(mpmath.findroot(g, z.real))
+        assert abs(z - exact) <= 1e-11 * max(1.0, abs(exact))
+
+
+def test_no_spurious_zeros_from_relative_degree_two():
+    # θ/δe has relative degree 2 (δe moves q, θ integrates q): exactly n − 2 = 2 finite zeros.
+    M, A, B = fc1.longitudinal()
+    zeros = transmission_zeros(M, A, B[:, 0], np.array([0.0, 0, 0, 1]), 0.0)
+    assert zeros.size == 2
+    assert np.all(np.abs(zeros) < 1.0)
+
+
+@pytest.mark.parametrize("family", ["longitudinal", "lateral", "lateral_extended"])
+def test_every_fc1_channel_passes_the_consistency_checks(family):
+    # Matrices typed from the reference file's body-axis equations (independent of generated/).
+    M, A, B = getattr(fc1, family)()
+    for j in range(B.shape[1]):
+        for k in range(A.shape[0]):
+            c = np.eye(A.shape[0])[k]
+            g = factor_channel(M, A, B[:, j], c, 0.0)
+            for check in check_channel(g, M, A, B[:, j], c, 0.0):
+                assert check.passed, (family, j, k, check)
+
+
+def test_fc1_denominator_is_the_characteristic_polynomial():
+    # Independent route: np.poly of M⁻¹A expanded, compared with the expanded factors.
+    M, A, B = fc1.longitudinal()
+    g = factor_channel(M, A, B[:, 0], np.array([0.0, 0, 0, 1]), 0.0)
+    expected = np.poly(np.linalg.solve(M, A))
+    np.testing.assert_allclose(g.denominator(), expected, rtol=1e-9, atol=1e-12)
+    # θ/δe high-frequency gain is Mδe + Mẇ·Zδe (θ̈ = q̇ at s → ∞; CR-2144 equations).
+    assert g.gain == pytest.approx(fc1.Mde + fc1.Mwdot * fc1.Zde, rel=1e-12)
+
+
+def test_integrator_pole_and_cancelled_position_state():
+    # ψ/δa in the model with ψ: a pole at the origin (s factor) and an infinite DC gain.
+    M, A, B = fc1.lateral_extended()
+    g = factor_channel(M, A, B[:, 0], np.eye(5)[4], 0.0)
+    assert sum(f.kind == "s" for f in g.poles) == 1
+    assert math.isinf(g.dc_gain())
+    # Append y_E (ẏ = V·ψ): unobservable from ψ, its origin pole must cancel.
+    M6 = np.eye(6)
+    A6 = np.zeros((6, 6))
+    A6[:5, :5] = A
+    A6[5, 4] = fc1.V
+    B6 = np.vstack([B, np.zeros((1, 2))])
+    g6 = factor_channel(M6, A6, B6[:, 0], np.eye(6)[4], 0.0)
+    assert len(g6.cancelled) == 1 and abs(g6.cancelled[0]) < 1e-9
+    assert g6.gain == pytest.approx(g.gain, rel=1e-12)
+    assert all(k.passed for k in check_channel(g6, M6, A6, B6[:, 0], np.eye(6)[4], 0.0))
+
+
+def test_a_wrong_factorisation_fails_the_frequency_check():
+    # The check must be able to fail: perturb one zero by 1e-6 relative.
+    M, A, B = fc1.lateral()
+    b, c = B[:, 0], np.eye(4)[3]
+    g = factor_channel(M, A, b, c, 0.0)
+    q = g.zeros[0]
+    bad_zero = Factor("quadratic", damping_ratio=q.damping_ratio,
+                      natural_frequency=q.natural_frequency * (1 + 1e-6))
+    bad = FactoredTransferFunction(g.input, g.output, g.gain, (bad_zero,), g.poles)
+    names = {k.name: k.passed for k in check_channel(bad, M, A, b, c, 0.0)}
+    assert not names["factored G(jw) = C (jwM - A)^-1 B + D"]
+
+
+def test_factor_grouping_and_display():
+    roots = np.array([0.0, -2.0, -1 + 1j, -1 - 1j, 0.5])
+    factors = factors_from_roots(roots)
+    assert [f.kind for f in factors] == ["s", "real", "quadratic", "real"]
+    assert factors[1].inverse_time_constant == -0.5  # right-half-plane root: 1/T < 0
+    g = FactoredTransferFunction("delta_e", "theta", -4.78, factors[1:2], factors[2:3],
+                                 input_unit="rad", output_unit="rad")
+    assert r"\theta" in g._repr_latex_() and r"\delta_e" in g._repr_latex_()
+    assert "ζ = 0.7071" in g._repr_html_()
+    record = json.loads(json.dumps(g.to_dict()))
+    assert record["denominator"][0]["natural_frequency"] == pytest.approx(math.sqrt(2))
