@@ -1,0 +1,265 @@
+"""Gain design: integral-error criterion minimised under gain- and phase-margin constraints.
+
+Method (deterministic, no random starts):
+
+1. Loops are closed one at a time in the channel's design order, inner loops first; each
+   PID loop is designed with the loops before it closed and the loops after it absent.
+2. A PID loop's gains (kp, ki, kd; PI loops kp, ki) minimise the ITSE criterion
+   J = ∫ t·e(t)² dt of the error after a unit step command, computed exactly from two
+   Lyapunov equations (Åström & Hägglund, *PID Controllers*, §4; for a stable closed loop
+   ẋ = A·x + B·r, e = C·x + D·r with zero steady-state error, e(t) = −C·e^{At}·x_ss and
+   J = x_ssᵀ·P₂·x_ss with AᵀP₁ + P₁A = −CᵀC, AᵀP₂ + P₂A = −P₁),
+   subject to gain margin ≥ 6 dB (and ≤ −6 dB downward, for open-loop unstable loops),
+   phase margin ≥ 45° and all closed-loop poles left of −0.002 1/s, as quadratic
+   penalties. Nelder–Mead in log-gain space, started from the best of a fixed grid of
+   classical PID starts (crossover ω_c, |kp| = 1/|G(jω_c)|, |ki| = |kp|·ω_c/4,
+   |kd| = |kp|/(2ω_c), all sign patterns). Loop states that nothing feeds back (ψ while
+   only the inner loops exist) are left out of that loop's design model.
+3. A washout yaw damper's gain is the smallest that puts the Dutch-roll pair at damping
+   ratio 0.3 (dominant-pole placement on ζ), found by bisection; washout time 1 s.
+
+The closed loop is affine in one loop's gains (the plant, sensors and actuators are
+strictly proper), so each loop's interconnection is built four times and every optimizer
+step is pure numpy on the assembled matrices.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+import itertools
+import math
+from dataclasses import dataclass, replace
+
+import control as ct
+import numpy as np
+import scipy.linalg
+import scipy.optimize
+from numpy.typing import NDArray
+
+from analysis.channels import ACTUATOR_LAGS, Channel
+from analysis.loop_metrics import loop_margins
+from analysis.loops import Feedback, Gains, build_loop, drop_free_integrators, select_states
+
+GAIN_MARGIN_DB = 6.0
+PHASE_MARGIN_DEG = 45.0
+STABILITY_ABSCISSA = -0.002  # 1/s: every closed-loop pole must lie left of this
+DUTCH_ROLL_DAMPING = 0.3
+WASHOUT_TIME = 1.0  # s
+DERIVATIVE_FILTER = 0.05  # s, the derivative filter time constant tf
+MAX_ITERATIONS = 400
+PENALTY = 1e4  # weight of a squared relative margin shortfall
+
+
+@dataclass(frozen=True)
+class AffineSystem:
+    """A StateSpace whose matrices are affine in a gain vector: S(g) = S₀ + Σ gₖ·Sₖ."""
+
+    origin: NDArray[np.float64]
+    matrices: tuple[NDArray[np.float64], ...]
+    slopes: tuple[tuple[NDArray[np.float64], ...], ...]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+
+    def at(self, g: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
+        """Return (A, B, C, D) at gains ``g``."""
+        return tuple(m + sum((gk - ok) * s[i] for gk, ok, s in zip(g, self.origin, self.slopes))
+                     for i, m in enumerate(self.matrices))
+
+
+def affine_system(build: Callable[[NDArray[np.float64]], ct.StateSpace],
+                  origin: NDArray[np.float64]) -> AffineSystem:
+    """Sample ``build`` at ``origin`` and at ``origin + e_k`` to get an affine model.
+
+    Examples
+    --------
+    >>> import control as ct, numpy as np
+    >>> aff = affine_system(lambda g: ct.ss([[-g[0]]], [[1.0]], [[1.0]], 0), np.array([1.0]))
+    >>> float(aff.at(np.array([3.0]))[0][0, 0])
+    -3.0
+    """
+    base = build(origin)
+    matrices = (base.A, base.B, base.C, base.D)
+    slopes = []
+    for k in range(origin.size):
+        s = build(origin + np.eye(origin.size)[k])
+        slopes.append(tuple(m - b for m, b in zip((s.A, s.B, s.C, s.D), matrices)))
+    return AffineSystem(origin, matrices, tuple(slopes), tuple(base.input_labels),
+                        tuple(base.output_labels))
+
+
+def time_weighted_ise(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64],
+                      d: NDArray[np.float64], power: int = 2) -> float:
+    """Return ∫₀^∞ tⁿ·e(t)² dt for e = C·x + D·r after a unit step r (stable A, e(∞) = 0).
+
+    With x_ss = −A⁻¹·B, e(t) = −C·e^{At}·x_ss and ∫ tⁿ·e^{Aᵀt}·CᵀC·e^{At} dt = n!·Pₙ₊₁,
+    where AᵀP₁ + P₁A = −CᵀC and AᵀPₖ₊₁ + Pₖ₊₁A = −Pₖ.
+
+    Examples
+    --------
+    >>> import numpy as np   # e(t) = exp(−t): ∫ t²·exp(−2t) dt = 1/4
+    >>> time_weighted_ise(np.array([[-1.0]]), np.array([[1.0]]), np.array([[-1.0]]),
+    ...                   np.array([[1.0]]))
+    0.25
+    """
+    x_ss = -np.linalg.solve(a, b[:, 0])
+    p = c.T @ c
+    for _ in range(power + 1):
+        p = scipy.linalg.solve_continuous_lyapunov(a.T, -p)
+    return float(math.factorial(power) * (x_ss @ p @ x_ss))
+
+
+def _partial_gains(channel: Channel, index: int, designed: Mapping[str, Gains],
+                   names: tuple[str, ...], g: NDArray[np.float64]) -> dict[str, Gains]:
+    f = channel.feedbacks[index]
+    gains = dict(designed)
+    values = {n: float(v) for n, v in zip(names, g)}
+    base = Gains(kp=0.0, tf=DERIVATIVE_FILTER, tw=WASHOUT_TIME)
+    gains[f.name] = replace(base, **values)
+    return gains
+
+
+def _loop_models(plant: ct.StateSpace, channel: Channel, index: int,
+                 designed: Mapping[str, Gains], names: tuple[str, ...]
+                 ) -> tuple[AffineSystem, AffineSystem]:
+    feedbacks = channel.feedbacks[:index + 1]
+    name = channel.feedbacks[index].name
+    plant = drop_free_integrators(plant, [f.measured for f in feedbacks])
+    origin = np.ones(len(names))
+
+    def closed(g: NDArray[np.float64]) -> ct.StateSpace:
+        return build_loop(plant, feedbacks, _partial_gains(channel, index, designed, names, g),
+                          ACTUATOR_LAGS)
+
+    def opened(g: NDArray[np.float64]) -> ct.StateSpace:
+        return build_loop(plant, feedbacks, _partial_gains(channel, index, designed, names, g),
+                          ACTUATOR_LAGS, break_at=name)
+
+    return affine_system(closed, origin), affine_system(opened, origin)
+
+
+def _penalised_cost(g: NDArray[np.float64], closed: AffineSystem, opened: AffineSystem,
+                    f: Feedback) -> float:
+    a, b, c, d = closed.at(g)
+    abscissa = float(np.max(np.linalg.eigvals(a).real))
+    if abscissa >= STABILITY_ABSCISSA:
+        return 1e3 + 1e3 * (abscissa - STABILITY_ABSCISSA)
+    r = closed.inputs.index(f"{f.measured}_ref")
+    e = closed.outputs.index(f"{f.measured}_error")
+    cost = np.log(time_weighted_ise(a, b[:, [r]], c[[e], :], d[[e], [r]]))
+    oa, ob, oc, od = opened.at(g)
+    m = loop_margins(ct.ss(oa, ob, -oc, -od))
+    cost += PENALTY * (max(0.0, GAIN_MARGIN_DB - m.gain_margin_db) / GAIN_MARGIN_DB) ** 2
+    cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + m.lower_gain_margin_db) / GAIN_MARGIN_DB) ** 2
+    cost += PENALTY * (max(0.0, PHASE_MARGIN_DEG - m.phase_margin_deg) / PHASE_MARGIN_DEG) ** 2
+    return float(cost)
+
+
+def _grid_starts(opened: AffineSystem, names: tuple[str, ...]) -> list[NDArray[np.float64]]:
+    """Classical PID starting points, every sign pattern.
+
+    For a crossover ω_c on a log grid: |kp| = 1/|L_unit(jω_c)|, |ki| = |kp|·ω_c/4,
+    |kd| = |kp|/(2ω_c). Mixed signs are kept because a loop through a non-minimum-phase
+    path (φ by rudder) can need a derivative term of the opposite sign.
+    """
+    unit = np.zeros(len(names))
+    unit[0] = 1.0  # proportional only, unit gain: L = sign·G·sensor
+    a, b, c, d = opened.at(unit)
+    starts = []
+    for wc in np.logspace(-2.0, 1.0, 10):
+        resp = -(c @ np.linalg.solve(1j * wc * np.eye(a.shape[0]) - a, b) + d)[0, 0]
+        kp = 1.0 / max(abs(resp), 1e-300)
+        magnitude = np.array([kp, kp * wc / 4.0, kp / (2.0 * wc)])[:len(names)]
+        for signs in itertools.product((1.0, -1.0), repeat=len(names)):
+            starts.append(magnitude * np.array(signs))
+    return starts
+
+
+def design_pid(plant: ct.StateSpace, channel: Channel, index: int,
+               designed: Mapping[str, Gains]) -> Gains:
+    """Return the ITSE-optimal PID (or PI) gains of feedback ``index`` of ``channel``.
+
+    ``kd`` is designed when the loop is an attitude loop driving a surface; loops that drive
+    thrust or an inner loop's command are PI. Nelder–Mead works on gains scaled by the best
+    grid start, so one unit is the classical gain of that loop.
+    """
+    f = channel.feedbacks[index]
+    with_derivative = f.drives in ("delta_e", "delta_a", "delta_r")
+    names = ("kp", "ki", "kd") if with_derivative else ("kp", "ki")
+    closed, opened = _loop_models(plant, channel, index, designed, names)
+    start = min(_grid_starts(opened, names),
+                key=lambda g: _penalised_cost(g, closed, opened, f))
+    scale = np.abs(start)
+
+    def cost(z: NDArray[np.float64]) -> float:
+        return _penalised_cost(z * scale, closed, opened, f)
+
+    z0 = np.sign(start)
+    simplex = np.vstack([z0] + [z0 + 0.5 * e for e in np.eye(len(names))])
+    result = scipy.optimize.minimize(cost, z0, method="Nelder-Mead",
+                                     options={"maxiter": MAX_ITERATIONS, "xatol": 1e-5,
+                                              "fatol": 1e-7, "initial_simplex": simplex})
+    return _partial_gains(channel, index, designed, names, result.x * scale)[f.name]
+
+
+def _dutch_roll_damping(a: NDArray[np.float64], frequency: float) -> float:
+    """Damping ratio of the complex pole pair nearest ``frequency`` in imaginary part."""
+    poles = np.linalg.eigvals(a)
+    complex_poles = poles[poles.imag > 1e-6]
+    pole = complex_poles[np.argmin(np.abs(complex_poles.imag - frequency))]
+    return float(-pole.real / abs(pole))
+
+
+def design_washout(plant: ct.StateSpace, channel: Channel, index: int,
+                   designed: Mapping[str, Gains]) -> Gains:
+    """Return the smallest washout gain that gives the Dutch roll damping ratio 0.3."""
+    names = ("kp",)
+    closed, _ = _loop_models(plant, channel, index, designed, names)
+    bare = np.linalg.eigvals(plant.A)
+    frequency = float(np.max(np.abs(bare[bare.imag > 1e-6])))
+
+    def damping_gap(kp: float) -> float:
+        return _dutch_roll_damping(closed.at(np.array([kp]))[0], frequency) - DUTCH_ROLL_DAMPING
+
+    upper = 0.01
+    while damping_gap(upper) < 0.0:
+        upper *= 2.0
+        if upper > 1e3:
+            raise ValueError(f"{channel.name}: no yaw-damper gain reaches ζ = 0.3")
+    kp = scipy.optimize.brentq(damping_gap, 0.0, upper, xtol=1e-10)
+    return Gains(kp=float(kp), tf=DERIVATIVE_FILTER, tw=WASHOUT_TIME)
+
+
+def design_channel(plant: ct.StateSpace, channel: Channel) -> dict[str, Gains]:
+    """Return the designed gains of every feedback of ``channel`` on ``plant``.
+
+    Parameters
+    ----------
+    plant : StateSpace
+        The channel's linear model (``longitudinal_model`` or ``lateral_model(...,
+        extended=True)``); states not in ``channel.states`` are dropped.
+    channel : Channel
+        The channel to design.
+
+    Returns
+    -------
+    dict
+        Feedback name -> :class:`~analysis.loops.Gains`, the same on every run.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from analysis.channels import Channel
+    >>> from analysis.loops import Feedback
+    >>> g = ct.ss([[-1.0]], [[2.0]], [[1.0]], 0, states=["theta"], inputs=["delta_T"],
+    ...           outputs=["theta"], name="plant")
+    >>> ch = Channel("demo", "demo", "longitudinal", ("theta",),
+    ...              (Feedback("pitch", "theta", "delta_T", 1.0),), "theta", "delta_T")
+    >>> design_channel(g, ch)["pitch"].ki > 0
+    True
+    """
+    plant = select_states(plant, channel.states)
+    designed: dict[str, Gains] = {}
+    for index, f in enumerate(channel.feedbacks):
+        design = design_washout if f.law == "washout" else design_pid
+        designed[f.name] = design(plant, channel, index, designed)
+    return designed
