@@ -226,20 +226,22 @@ def test_cli_check_exits_zero_on_clean_tree():
     assert "generated/ is current" in out.stdout
 
 
-def test_octave_functions_run_and_match_numpy(tmp_path):
+def test_octave_functions_run_and_match_numpy():
     octave = shutil.which("octave-cli") or shutil.which("octave")
     if octave is None:
-        pytest.skip("GNU Octave is not installed; the Octave emitter is checked by text only")
-    import generated.lateral_unprimed as module
-
-    values = random_parameters(FORMS["lateral_unprimed"], np.random.default_rng(11))
-    fields = "; ".join(f"p.{k} = {v!r}" for k, v in values.items())
-    script = (f"addpath('{derive.GENERATED / 'octave'}'); {fields}; "
-              "[M, A, B] = lateral_unprimed_matrices(p); "
-              "printf('%.17g ', M', A', B');")
-    out = subprocess.run([octave, "--no-gui", "--quiet", "--eval", script],
+        if os.environ.get("SMALLPERT_REQUIRE_OCTAVE"):
+            pytest.fail("SMALLPERT_REQUIRE_OCTAVE is set but GNU Octave is not installed")
+        pytest.skip("GNU Octave is not installed (.ci/run installs it and requires this test)")
+    rng = np.random.default_rng(11)
+    script = [f"addpath('{derive.GENERATED / 'octave'}');"]
+    expected = []
+    for name, form in sorted(FORMS.items()):
+        values = random_parameters(form, rng)
+        script.append("p = struct(); " + " ".join(f"p.{k} = {v!r};" for k, v in values.items()))
+        script.append(f"[M, A, B] = {name}_matrices(p); printf('%.17g ', M', A', B');")
+        M, A, B = importlib.import_module(f"generated.{name}").matrices(**values)
+        expected.append(np.concatenate([M.ravel(), A.ravel(), B.ravel()]))
+    out = subprocess.run([octave, "--no-gui", "--quiet", "--eval", "\n".join(script)],
                          capture_output=True, text=True, check=True)
     numbers = np.array(out.stdout.split(), dtype=float)
-    M, A, B = module.matrices(**values)
-    np.testing.assert_allclose(numbers, np.concatenate([M.ravel(), A.ravel(), B.ravel()]),
-                               rtol=1e-14, atol=1e-14)
+    np.testing.assert_allclose(numbers, np.concatenate(expected), rtol=1e-14, atol=1e-14)
