@@ -58,7 +58,7 @@ def test_numpy_module_equals_symbolic_matrices(name):
 
 @pytest.mark.parametrize("name", sorted(FORMS))
 def test_casadi_functions_equal_numpy_modules(name):
-    import generated.casadi_models as casadi_models
+    from generated import casadi_models
 
     module = importlib.import_module(f"generated.{name}")
     function = getattr(casadi_models, name)()
@@ -72,19 +72,19 @@ def test_casadi_functions_equal_numpy_modules(name):
 
 
 def test_numpy_matrices_broadcast_over_parameter_arrays():
-    import generated.lateral as lateral
+    from generated import lateral
 
     rng = np.random.default_rng(3)
     samples = [random_parameters(FORMS["lateral"], rng) for _ in range(5)]
     stacked = {k: np.array([s[k] for s in samples]) for k in lateral.PARAMETERS}
-    M, A, B = lateral.matrices(**stacked)
+    _M, A, B = lateral.matrices(**stacked)
     assert A.shape == (5, 4, 4) and B.shape == (5, 4, 2)
     for i, sample in enumerate(samples):
         np.testing.assert_array_equal(A[i], lateral.matrices(**sample)[1])
 
 
 def test_generated_priming_matches_cr2144_formula():
-    import generated.priming as priming
+    from generated import priming
 
     Ix, Iz, Ixz, L, N = 3582.0, 56669.0, 2658.0, -20.0, 2.5
     G = 1 / (1 - Ixz**2 / (Ix * Iz))
@@ -95,7 +95,7 @@ def test_generated_priming_matches_cr2144_formula():
 
 
 def test_rigid_body_function_gives_steady_flight_at_trim():
-    import generated.casadi_models as casadi_models
+    from generated import casadi_models
 
     # At trim the body force balances gravity: X0 = m g sin θ0, Z0 = −m g cos θ0, so all
     # body accelerations vanish and the altitude rate is V sin γ (γ = 0 here).
@@ -221,7 +221,7 @@ def test_model_change_alters_generated_code_where_it_should_and_nowhere_else():
 
 def test_cli_check_exits_zero_on_clean_tree():
     out = subprocess.run([sys.executable, "-m", "analysis.cli", "derive", "--check"],
-                         capture_output=True, text=True, cwd=ROOT)
+                         capture_output=True, text=True, cwd=ROOT, check=False)
     assert out.returncode == 0, out.stdout + out.stderr
     assert "generated/ is current" in out.stdout
 
