@@ -1,0 +1,369 @@
+"""Linearisation of the nonlinear model at a trim, three ways, and their comparison.
+
+1. **Automatic differentiation** (CasADi) of the implicit residual r(ẋ, x, u) at the trim:
+   E = ∂r/∂ẋ, A = −∂r/∂x, B = −∂r/∂u, so that E·Δẋ = A·Δx + B·Δu (all twelve states and
+   four inputs), then split into the longitudinal (u, w, q, θ, x_E, h; δe, δT) and lateral
+   (v, p, r, φ, ψ, y_E; δa, δr) blocks, whose coupling blocks must be exactly zero.
+2. **The symbolic small-perturbation model** (``generated.longitudinal_extended``,
+   ``generated.lateral_extended``) evaluated with the dimensional derivatives that
+   :func:`analysis.conversions.dimensional_from_dimensionless` computes from the same
+   dimensionless data at the trimmed state.
+3. **Finite differences**: python-control's ``linearize`` of the model as a
+   ``NonlinearIOSystem`` (one-sided differences of ẋ = f(x, u)).
+
+The comparison of 1 and 2 rescales the AD rows into the symbolic model's form rather than
+inverting E, so that a disagreement lands on the entry (the derivative) that causes it:
+force rows divided by m, the pitch row by Iy, the rolling and yawing rows multiplied by the
+inverse of the x-z inertia block (which makes them primed, CR-2144 Section II), the side
+force row divided by m·V with the v column multiplied by V (Δβ = Δv/V at β = 0).
+
+The generated model carries ẇ derivatives (Xẇ, Zẇ, Mẇ) but none in u̇. The aerodynamic
+model's α̇ = (u ẇ − w u̇)/(u² + w²) linearises to (U0 Δẇ − W0 Δu̇)/V², so its u̇
+derivatives are exactly −(W0/U0) times its ẇ ones. The conversion returns them
+(``include_udot=True``); the comparison completes the symbolic M with them, so that all
+entries, and the explicit forms M⁻¹A, M⁻¹B used for the finite differences, compare like
+with like, and reports what the generated model as is (without them) does to M⁻¹A.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from analysis.errors import SmallpertError
+from analysis.nonlinear import INPUTS, STATES
+from analysis.trim import TrimResult
+
+LONGITUDINAL_STATES: tuple[str, ...] = ("u", "w", "q", "theta", "x_E", "h")
+LONGITUDINAL_INPUTS: tuple[str, ...] = ("delta_e", "delta_T")
+LATERAL_STATES: tuple[str, ...] = ("v", "p", "r", "phi", "psi", "y_E")
+LATERAL_INPUTS: tuple[str, ...] = ("delta_a", "delta_r")
+
+
+@dataclass(frozen=True)
+class Linearization:
+    """E·Δẋ = A·Δx + B·Δu of the nonlinear model at a trim (model states and inputs)."""
+
+    E: NDArray[np.float64]
+    A: NDArray[np.float64]
+    B: NDArray[np.float64]
+    states: tuple[str, ...] = STATES
+    inputs: tuple[str, ...] = INPUTS
+
+    def block(self, states: tuple[str, ...], inputs: tuple[str, ...]
+              ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """(E, A, B) restricted to some states (rows and columns) and inputs."""
+        i = [self.states.index(name) for name in states]
+        j = [self.inputs.index(name) for name in inputs]
+        return self.E[np.ix_(i, i)], self.A[np.ix_(i, i)], self.B[np.ix_(i, j)]
+
+    def coupling(self) -> float:
+        """Largest absolute entry coupling the longitudinal and lateral sets (0 if decoupled)."""
+        lon = [self.states.index(n) for n in LONGITUDINAL_STATES]
+        lat = [self.states.index(n) for n in LATERAL_STATES]
+        lon_u = [self.inputs.index(n) for n in LONGITUDINAL_INPUTS]
+        lat_u = [self.inputs.index(n) for n in LATERAL_INPUTS]
+        blocks = [self.E[np.ix_(lon, lat)], self.E[np.ix_(lat, lon)],
+                  self.A[np.ix_(lon, lat)], self.A[np.ix_(lat, lon)],
+                  self.B[np.ix_(lon, lat_u)], self.B[np.ix_(lat, lon_u)]]
+        return max(float(np.max(np.abs(b))) for b in blocks)
+
+    def explicit(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(E⁻¹A, E⁻¹B), solved numerically."""
+        return np.linalg.solve(self.E, self.A), np.linalg.solve(self.E, self.B)
+
+    def statespace(self) -> Any:
+        """The explicit form as a python-control ``StateSpace`` with named signals."""
+        import control
+
+        A, B = self.explicit()
+        return control.ss(A, B, np.eye(len(self.states)), np.zeros((len(self.states),
+                                                                    len(self.inputs))),
+                          states=list(self.states), inputs=list(self.inputs),
+                          outputs=list(self.states), name="linearized")
+
+
+def linearize(trim: TrimResult) -> Linearization:
+    """Linearise the nonlinear model at a trim by automatic differentiation.
+
+    Parameters
+    ----------
+    trim : a trim from :func:`analysis.trim.trim`.
+
+    Returns
+    -------
+    Linearization
+        E, A, B with E·Δẋ = A·Δx + B·Δu over the twelve states and four inputs.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> lin = linearize(trim_condition(f104a, f104a.condition("FC1")))
+    >>> lin.coupling()
+    0.0
+    """
+    residual = trim.model.residual
+    xdot = ca.SX.sym("xdot", len(STATES))
+    x = ca.SX.sym("x", len(STATES))
+    u = ca.SX.sym("u", len(INPUTS))
+    r = residual(xdot, x, u)
+    jacobians = ca.Function("jacobians", [xdot, x, u],
+                            [ca.jacobian(r, xdot), ca.jacobian(r, x), ca.jacobian(r, u)])
+    E, dr_dx, dr_du = (np.asarray(m, dtype=float) for m in jacobians(trim.xdot, trim.x,
+                                                                      trim.u))
+    return Linearization(E=E, A=-dr_dx + 0.0, B=-dr_du + 0.0)
+
+
+def finite_difference_linearization(trim: TrimResult, *, eps: float = 1e-6
+                                    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Explicit (A, B) by python-control's finite-difference ``linearize``.
+
+    The model enters as a ``NonlinearIOSystem`` whose update function solves the implicit
+    residual for ẋ; python-control perturbs each state and input by ``eps`` (one-sided).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> A, B = finite_difference_linearization(trim_condition(f104a, f104a.condition("FC1")))
+    >>> A.shape, B.shape
+    ((12, 12), (12, 4))
+    """
+    import control
+
+    system = nonlinear_iosystem(trim)
+    linear = control.linearize(system, trim.x, trim.u, eps=eps)
+    return np.asarray(linear.A), np.asarray(linear.B)
+
+
+def nonlinear_iosystem(trim: TrimResult) -> Any:
+    """The trimmed model as a python-control ``NonlinearIOSystem`` (outputs = states)."""
+    import control
+
+    return control.nlsys(trim.model.update, None, states=list(STATES), inputs=list(INPUTS),
+                         outputs=list(STATES), name="aircraft")
+
+
+def dimensionless_at_trim(trim: TrimResult) -> dict[str, float]:
+    """The model's dimensionless derivatives re-expressed at the trimmed flight.
+
+    CL and CD become their trimmed values; the speed derivatives, defined per
+    (V − V0)/V0 in the model, are rescaled to per (V − V_trim)/V_trim.
+    """
+    data = trim.model.aero
+    coefficients = dict(data.coefficients)
+    coefficients["CL"], coefficients["CD"] = trim.CL, trim.CD
+    for name in ("CLu", "CDu", "Cmu"):
+        coefficients[name] = data.coefficient(name) * trim.airspeed / data.airspeed
+    return coefficients
+
+
+def symbolic_derivatives(trim: TrimResult) -> dict[str, float]:
+    """Dimensional derivatives from the data conversion at the trim, plus U0, W0, θ0, g."""
+    from analysis.conversions import dimensional_from_dimensionless
+
+    _require_wings_level(trim)
+    data, (m, Ix, Iy, Iz, Ixz, g) = trim.model.aero, trim.model.mass
+    derivatives = dimensional_from_dimensionless(
+        dimensionless_at_trim(trim), density=data.density, airspeed=trim.airspeed,
+        alpha0=trim.alpha, S=data.S, b=data.b, cbar=data.cbar, mass=m, Ix=Ix, Iy=Iy,
+        Iz=Iz, Ixz=Ixz, thrust_inclination=data.thrust_inclination, include_udot=True)
+    return {**derivatives, "U0": trim.airspeed * math.cos(trim.alpha),
+            "W0": trim.airspeed * math.sin(trim.alpha), "theta0": trim.theta, "g": g}
+
+
+def _require_wings_level(trim: TrimResult) -> None:
+    if trim.turn_rate != 0.0 or trim.beta != 0.0 or abs(trim.phi) > 1e-12:
+        raise SmallpertError(f"{trim.model.aero.label}: the symbolic small-perturbation model "
+                             "needs a wings-level, zero-sideslip trim (turn rate and beta 0)")
+
+
+def symbolic_matrices(trim: TrimResult, *, complete: bool = True
+                      ) -> dict[str, tuple[NDArray[np.float64], ...]]:
+    """(M, A, B) of the generated longitudinal and lateral extended models at the trim.
+
+    With ``complete`` the longitudinal M gets the conversion's u̇ derivatives
+    (:func:`complete_alpha_rate_column`); without, it is the generated model as is.
+    """
+    from generated import lateral_extended, longitudinal_extended
+
+    values = symbolic_derivatives(trim)
+    result = {}
+    for family, module in (("longitudinal", longitudinal_extended),
+                           ("lateral", lateral_extended)):
+        result[family] = module.matrices(**{name: values[name] for name in module.PARAMETERS})
+    if complete:
+        M, A, B = result["longitudinal"]
+        result["longitudinal"] = (complete_alpha_rate_column(M, values), A, B)
+    return result
+
+
+def symbolic_form(lin: Linearization, trim: TrimResult
+                  ) -> dict[str, tuple[NDArray[np.float64], ...]]:
+    """The AD blocks rescaled row by row into the symbolic model's variables and rows.
+
+    Longitudinal: u and w rows / m, q row / Iy. Lateral: v → β = v/V (column × V, row
+    / (m V)); the p and r rows premultiplied by [[Ix, −Ixz], [−Ixz, Iz]]⁻¹ (primed).
+    """
+    m, Ix, Iy, Iz, Ixz, _g = trim.model.mass
+    V = trim.airspeed
+    E, A, B = lin.block(LONGITUDINAL_STATES, LONGITUDINAL_INPUTS)
+    rows = np.diag([1 / m, 1 / m, 1 / Iy, 1.0, 1.0, 1.0])
+    longitudinal = (rows @ E, rows @ A, rows @ B)
+    E, A, B = lin.block(LATERAL_STATES, LATERAL_INPUTS)
+    inertia = np.array([[Ix, -Ixz], [-Ixz, Iz]])
+    expected_rows = np.zeros((2, 6))
+    expected_rows[:, 1:3] = inertia
+    if not np.array_equal(E[1:3], expected_rows):
+        raise SmallpertError(f"{trim.model.aero.label}: the rolling and yawing rows of E are "
+                             "not the x-z inertia block: the aerodynamic model depends on "
+                             "a rate it should not")
+    rows = np.eye(6)
+    rows[0, 0] = 1 / (m * V)
+    rows[1:3, 1:3] = np.linalg.inv(inertia)
+    columns = np.diag([V, 1.0, 1.0, 1.0, 1.0, 1.0])
+    E = rows @ E @ columns
+    E[1:3] = np.eye(6)[1:3]  # J⁻¹·J, exactly (checked above)
+    lateral = (E, rows @ A @ columns, rows @ B)
+    return {"longitudinal": longitudinal, "lateral": lateral}
+
+
+def complete_alpha_rate_column(M: NDArray[np.float64], derivatives: dict[str, float]
+                               ) -> NDArray[np.float64]:
+    """Add the u̇ derivatives the generated longitudinal M has no place for.
+
+    The conversion's Xu̇, Zu̇, Mu̇ (from α̇ = (u ẇ − w u̇)/(u² + w²)) enter the u̇ column the
+    way Xẇ, Zẇ, Mẇ enter the ẇ column: M[u, u̇] = 1 − Xu̇, M[w, u̇] = −Zu̇, M[q, u̇] = −Mu̇.
+    """
+    completed = np.array(M, dtype=float)
+    completed[0, 0] -= derivatives["Xudot"]
+    completed[1, 0] -= derivatives["Zudot"]
+    completed[2, 0] -= derivatives["Mudot"]
+    return completed
+
+
+def relative_difference(a: NDArray[np.float64], b: NDArray[np.float64]) -> float:
+    """max over entries of |a − b| / max(|a|, |b|); 0 where both are exactly zero.
+
+    An entry that is zero in one and not in the other counts 1: structural zeros must
+    be exactly zero.
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    scale = np.maximum(np.abs(a), np.abs(b))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = np.where(scale == 0.0, 0.0, np.abs(a - b) / scale)
+    return float(np.max(ratio))
+
+
+def row_relative_difference(a: NDArray[np.float64], b: NDArray[np.float64]) -> float:
+    """max over entries of |a − b| / (largest |b| of that row); rows of zeros use 1.
+
+    For explicit forms E⁻¹A, whose entries can cancel analytically (in level flight the
+    pitch-acceleration response to θ is exactly zero but computes to rounding noise), a
+    per-entry relative difference is meaningless; the row's scale is not.
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    scale = np.max(np.abs(b), axis=-1, keepdims=True)
+    scale = np.where(scale == 0.0, 1.0, scale)
+    return float(np.max(np.abs(a - b) / scale))
+
+
+def _to_symbolic_explicit(A: NDArray[np.float64], B: NDArray[np.float64], trim: TrimResult
+                          ) -> dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]]:
+    """Explicit full-model (A, B) into the symbolic variables (β for v), per block."""
+    V = trim.airspeed
+    index = {name: STATES.index(name) for name in STATES}
+    result = {}
+    for family, states, inputs in (("longitudinal", LONGITUDINAL_STATES, LONGITUDINAL_INPUTS),
+                                   ("lateral", LATERAL_STATES, LATERAL_INPUTS)):
+        i = [index[n] for n in states]
+        j = [INPUTS.index(n) for n in inputs]
+        a, b = A[np.ix_(i, i)], B[np.ix_(i, j)]
+        if family == "lateral":
+            scale = np.diag([V, 1, 1, 1, 1, 1.0])
+            a, b = np.linalg.solve(scale, a @ scale), np.linalg.solve(scale, b)
+        result[family] = (a, b)
+    return result
+
+
+def compare_linearizations(trim: TrimResult, *, eps: float = 1e-6) -> dict[str, Any]:
+    """AD, symbolic and finite-difference linearisations at a trim, side by side.
+
+    Returns
+    -------
+    dict
+        ``max_relative_difference``: ``ad_vs_symbolic`` (row-scaled E, A, B entry by entry,
+        symbolic M completed with its u̇ column; :func:`relative_difference`),
+        ``ad_explicit_vs_symbolic`` and ``finite_difference_vs_symbolic`` (E⁻¹A, E⁻¹B against
+        M⁻¹A, M⁻¹B, :func:`row_relative_difference`); per family the same; the
+        ``coupling`` of the AD blocks (must be 0.0); ``alpha_rate_u_column``: the AD u̇
+        derivatives and what leaving them out (the generated model as is) does to M⁻¹A;
+        and the matrices themselves.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> report = compare_linearizations(trim_condition(f104a, f104a.condition("FC1")))
+    >>> report["max_relative_difference"]["ad_vs_symbolic"] < 1e-9
+    True
+    """
+    lin = linearize(trim)
+    completed, as_generated = symbolic_matrices(trim), symbolic_matrices(trim, complete=False)
+    ad = symbolic_form(lin, trim)
+
+    fd_A, fd_B = finite_difference_linearization(trim, eps=eps)
+    ad_A, ad_B = lin.explicit()
+    fd, ad_explicit = _to_symbolic_explicit(fd_A, fd_B, trim), _to_symbolic_explicit(
+        ad_A, ad_B, trim)
+
+    families: dict[str, Any] = {}
+    for family in ("longitudinal", "lateral"):
+        M, A, B = completed[family]
+        sym_A, sym_B = np.linalg.solve(M, A), np.linalg.solve(M, B)
+        M0, A0 = as_generated[family][0], as_generated[family][1]
+        families[family] = {
+            "ad_vs_symbolic": max(relative_difference(x, y) for x, y in
+                                  zip(ad[family], completed[family])),
+            "ad_explicit_vs_symbolic": max(
+                row_relative_difference(ad_explicit[family][0], sym_A),
+                row_relative_difference(ad_explicit[family][1], sym_B)),
+            "finite_difference_vs_symbolic": max(
+                row_relative_difference(fd[family][0], sym_A),
+                row_relative_difference(fd[family][1], sym_B)),
+            "generated_as_is_explicit_A": row_relative_difference(
+                ad_explicit[family][0], np.linalg.solve(M0, A0)),
+            "symbolic": {"M": M.tolist(), "A": A.tolist(), "B": B.tolist()},
+            "ad": {"M": ad[family][0].tolist(), "A": ad[family][1].tolist(),
+                   "B": ad[family][2].tolist()},
+            "finite_difference": {"A": fd[family][0].tolist(), "B": fd[family][1].tolist()},
+        }
+    return {
+        "condition": trim.model.aero.label,
+        "states": {"longitudinal": list(LONGITUDINAL_STATES),
+                   "lateral": ["beta", *LATERAL_STATES[1:]]},
+        "inputs": {"longitudinal": list(LONGITUDINAL_INPUTS),
+                   "lateral": list(LATERAL_INPUTS)},
+        "max_relative_difference": {
+            key: max(families[f][key] for f in families)
+            for key in ("ad_vs_symbolic", "ad_explicit_vs_symbolic",
+                        "finite_difference_vs_symbolic")},
+        "coupling": lin.coupling(),
+        "alpha_rate_u_column": {
+            "ad": {name: float(-ad["longitudinal"][0][i, 0] + (i == 0))
+                   for i, name in enumerate(("Xudot", "Zudot", "Mudot"))},
+            "generated_as_is_explicit_A_relative_difference":
+                families["longitudinal"]["generated_as_is_explicit_A"],
+        },
+        "finite_difference_step": eps,
+        "families": families,
+    }
