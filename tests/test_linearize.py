@@ -1,0 +1,132 @@
+"""AD linearisation of the nonlinear model against the symbolic model and finite differences."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from analysis.aircraft import load_aircraft
+from analysis.errors import SmallpertError
+from analysis.linearize import (
+    compare_linearizations,
+    linearize,
+    relative_difference,
+    symbolic_form,
+    symbolic_matrices,
+)
+from analysis.trim import trim_condition
+
+
+@pytest.fixture(scope="module")
+def f104a():
+    return load_aircraft("f104a")
+
+
+@pytest.fixture(scope="module")
+def level(f104a):
+    return trim_condition(f104a, f104a.condition("FC1"))
+
+
+@pytest.fixture(scope="module")
+def report(level):
+    return compare_linearizations(level)
+
+
+@pytest.fixture(scope="module")
+def blocks(level):
+    lin = linearize(level)
+    return symbolic_form(lin, level), symbolic_matrices(level), symbolic_matrices(
+        level, complete=False)
+
+
+@pytest.mark.parametrize("family", ["longitudinal", "lateral"])
+def test_ad_equals_symbolic_entry_by_entry(blocks, family):
+    # Same mathematics (the aero model and the data conversion): 1e-9 relative per entry
+    # allows for rounding only; zeros must be exactly zero on both sides.
+    ad, symbolic, _ = blocks
+    for name, a, s in zip("MAB", ad[family], symbolic[family]):
+        assert relative_difference(a, s) < 1e-9, name
+        assert np.array_equal(a == 0.0, s == 0.0), f"{name}: structural zeros differ"
+
+
+def test_longitudinal_and_lateral_decouple_exactly(level):
+    # Symmetric aircraft, wings-level trim: every coupling entry of E, A, B is exactly zero.
+    assert linearize(level).coupling() == 0.0
+
+
+def test_generated_model_lacks_only_the_udot_column(blocks, level):
+    # The generated model has Xwdot, Zwdot, Mwdot but no udot terms, whereas
+    # alpha_dot = (u wdot - w udot)/(u^2 + w^2) gives Mudot = -(W0/U0) Mwdot exactly, i.e.
+    # M[q, udot] = -Mudot = -tan(alpha) M[q, wdot]. Everything else agrees to rounding: the
+    # u-dot column is the whole difference.
+    ad, _, as_generated = blocks
+    M_ad, A_ad, B_ad = ad["longitudinal"]
+    M_gen, A_gen, B_gen = as_generated["longitudinal"]
+    assert relative_difference(A_ad, A_gen) < 1e-9
+    assert relative_difference(B_ad, B_gen) < 1e-9
+    assert relative_difference(M_ad[:, 1:], M_gen[:, 1:]) < 1e-9
+    tan_alpha = math.tan(level.alpha)
+    assert M_ad[2, 0] == pytest.approx(-tan_alpha * M_gen[2, 1], rel=1e-12)
+    assert M_gen[2, 0] == 0.0
+
+
+def test_ad_matches_central_differences_of_the_residual(level):
+    # Independent route to the Jacobians: central differences of the CasADi residual,
+    # step 1e-5 relative (truncation ~1e-10, rounding ~1e-11 of the entries' scale).
+    lin = linearize(level)
+    residual = level.model.residual
+
+    def r(xdot, x, u):
+        return np.asarray(residual(xdot, x, u), dtype=float).ravel()
+
+    def central(index, which):
+        point = [level.xdot.copy(), level.x.copy(), level.u.copy()]
+        step = 1e-5 * max(abs(point[which][index]), 1.0)
+        plus, minus = [p.copy() for p in point], [p.copy() for p in point]
+        plus[which][index] += step
+        minus[which][index] -= step
+        return (r(*plus) - r(*minus)) / (2 * step)
+
+    E = np.column_stack([central(i, 0) for i in range(12)])
+    A = -np.column_stack([central(i, 1) for i in range(12)])
+    B = -np.column_stack([central(i, 2) for i in range(4)])
+    for name, fd, ad in (("E", E, lin.E), ("A", A, lin.A), ("B", B, lin.B)):
+        scale = np.max(np.abs(ad), axis=1, keepdims=True)
+        scale[scale == 0] = 1.0
+        assert np.max(np.abs(fd - ad) / scale) < 1e-7, name
+
+
+def test_finite_differences_cost_accuracy(report):
+    # python-control's one-sided differences (step 1e-6) against the symbolic model: errors
+    # of order 1e-4 of a row's scale where the AD route is at rounding (< 1e-12).
+    difference = report["max_relative_difference"]
+    assert difference["ad_explicit_vs_symbolic"] < 1e-12
+    assert 1e-8 < difference["finite_difference_vs_symbolic"] < 1e-2
+
+
+def test_report_names_the_signals(report):
+    assert report["states"]["lateral"] == ["beta", "p", "r", "phi", "psi", "y_E"]
+    assert report["inputs"]["longitudinal"] == ["delta_e", "delta_T"]
+    assert report["coupling"] == 0.0
+
+
+def test_lateral_modes_from_ad_match_cr2144(level):
+    # CR-2144 Table III-8 (reference file, trust A): roll 1/T_R = 1.86 1/s, Dutch roll
+    # omega = 2.10 rad/s. The dimensionless set rebuilds the dimensional table within
+    # 0.3 % (reference file), so 1 % here.
+    lin = linearize(level)
+    A, _ = lin.explicit()
+    lateral = [lin.states.index(n) for n in ("v", "p", "r", "phi")]
+    eigenvalues = np.linalg.eigvals(A[np.ix_(lateral, lateral)])
+    real = eigenvalues[np.abs(eigenvalues.imag) < 1e-9].real
+    complex_pair = eigenvalues[eigenvalues.imag > 1e-9]
+    assert -real.min() == pytest.approx(1.86, rel=0.01)
+    assert abs(complex_pair[0]) == pytest.approx(2.10, rel=0.01)
+
+
+def test_comparison_needs_a_wings_level_trim(f104a):
+    turn = trim_condition(f104a, f104a.condition("FC1"), turn_rate=math.radians(2.0))
+    with pytest.raises(SmallpertError, match="wings-level"):
+        symbolic_matrices(turn)
