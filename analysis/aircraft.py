@@ -138,11 +138,21 @@ class Condition:
         return (kind, group) in self._record.groups
 
     @property
+    def file_values(self) -> dict[str, float]:
+        """The condition's scalar values as the file gives them (internal units)."""
+        return dict(self._record.values)
+
+    @property
+    def file_dimensional(self) -> dict[str, float]:
+        """The file's dimensional entries as given (spellings Ybeta, Y*δ kept; internal units)."""
+        return dict(self._record.dimensional)
+
+    @property
     def dimensionless(self) -> dict[str, float] | None:
         """The file's dimensionless derivatives (stability axes, per rad), or None."""
         return dict(self._record.dimensionless) or None
 
-    def conversion_arguments(self) -> dict[str, float]:
+    def conversion_arguments(self) -> dict[str, float | None]:
         """Keyword arguments of :func:`analysis.conversions.dimensional_from_dimensionless`."""
         aircraft = self.aircraft
         return {"density": self.density, "airspeed": self.airspeed, "alpha0": self.alpha0,

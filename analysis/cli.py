@@ -12,6 +12,7 @@ from analysis.errors import SmallpertError
 # Sub-command modules under analysis.commands, in the order ``smallpert --help`` lists them.
 COMMAND_MODULES: tuple[str, ...] = (
     "derive",
+    "data",
 )
 
 

@@ -1,0 +1,131 @@
+"""``smallpert data``: show a flight condition's data, or check a file's consistency."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "data",
+        help="show an aircraft condition's derivatives, or check an aircraft file",
+        description="Aircraft data: show a condition in smallpert's canonical form "
+                    "(body axes, dimensional, primed), or check a file's consistency.",
+    )
+    actions = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
+    show = actions.add_parser(
+        "show", help="dimensional derivatives, mass properties and trim, with units",
+        description="Print a condition's canonical dimensional derivatives (converted when "
+                    "the file holds dimensionless ones), mass properties and trim.")
+    show.add_argument("aircraft", metavar="AIRCRAFT",
+                      help="built-in name (e.g. f104a) or path to an aircraft TOML file")
+    show.add_argument("--condition", metavar="C", help="flight condition (default: the first)")
+    show.add_argument("--json", action="store_true", help="print JSON instead of text")
+    show.set_defaults(func=run_show)
+    check = actions.add_parser(
+        "check", help="validate a file and report inconsistent entries with likely causes",
+        description="Validate an aircraft file and compare every value that other values "
+                    "of the file determine; exit 0 if consistent, 1 if not, 2 if invalid.")
+    check.add_argument("file", metavar="FILE", help="aircraft TOML file (or a built-in name)")
+    check.add_argument("--json", action="store_true", help="print JSON instead of text")
+    check.set_defaults(func=run_check)
+
+
+def _quantity(value: float | None, unit: str) -> dict[str, object]:
+    return {"value": value, "unit": unit}
+
+
+def show_dict(aircraft_spec: str, condition_name: str | None = None) -> dict[str, object]:
+    """The JSON document of ``smallpert data show``.
+
+    Examples
+    --------
+    >>> document = show_dict("f104a")
+    >>> document["longitudinal"]["Zw"]
+    {'value': -0.57, 'unit': '1/s', 'source': 'A: CR-2144 dimensional table, two transcriptions agree'}
+    """
+    from analysis.aircraft import load_aircraft
+    from analysis.derivative_names import internal_unit
+
+    aircraft = load_aircraft(aircraft_spec)
+    condition = aircraft.condition(condition_name)
+    provenance = condition.provenance
+
+    def group(present: bool, values_of) -> dict[str, object] | None:
+        if not present:
+            return None
+        return {name: {"value": value, "unit": internal_unit(name),
+                       "source": provenance.get(name, "")}
+                for name, value in values_of().items()}
+
+    return {
+        "aircraft": aircraft.name, "file": aircraft.label, "source": aircraft.source,
+        "condition": condition.name, "description": condition.description,
+        "geometry": {"S": _quantity(aircraft.S, "ft**2"), "b": _quantity(aircraft.b, "ft"),
+                     "cbar": _quantity(aircraft.cbar, "ft")},
+        "mass_properties": {
+            "weight": _quantity(condition.weight, "lbf"), "mass": _quantity(condition.mass, "slug"),
+            "g": _quantity(condition.g, "ft/s**2"), "axes": "body",
+            **{key: _quantity(getattr(condition, key), "slug*ft**2")
+               for key in ("Ix", "Iy", "Iz", "Ixz")},
+        },
+        "flight": {
+            "altitude": _quantity(condition.altitude, "ft"),
+            "density": _quantity(condition.density, "slug/ft**3"),
+            "mach": _quantity(condition.mach, "dimensionless"),
+            "airspeed": _quantity(condition.airspeed, "ft/s"),
+        },
+        "trim": {
+            **{key: _quantity(getattr(condition, key), "rad")
+               for key in ("alpha0", "gamma0", "theta0")},
+            **{f"{key}_deg": _quantity(math.degrees(getattr(condition, key)), "deg")
+               for key in ("alpha0", "gamma0", "theta0")},
+            "U0": _quantity(condition.U0, "ft/s"), "W0": _quantity(condition.W0, "ft/s"),
+        },
+        "conventions": "body axes; X/m, Z/m, Y/m, M/Iy; lateral L and N primed with the body "
+                       "inertias; Yda, Ydr in ft/s**2 per rad (= V * CR-2144's Y*delta)",
+        "longitudinal": group(condition.has_longitudinal, lambda: condition.longitudinal),
+        "lateral": group(condition.has_lateral, lambda: condition.lateral),
+    }
+
+
+def _format_show(document: dict) -> str:
+    lines = [f"{document['aircraft']} ({document['file']}), condition "
+             f"'{document['condition']}': {document['description']}"]
+
+    def value(q: dict) -> str:
+        return "not given" if q["value"] is None else f"{q['value']:.6g} {q['unit']}"
+
+    for title in ("geometry", "flight", "mass_properties", "trim"):
+        items = [f"{key} = {value(q)}" for key, q in document[title].items()
+                 if isinstance(q, dict)]
+        lines.append(f"{title.replace('_', ' ')} (body axes): " if title == "mass_properties"
+                     else f"{title}: ")
+        lines[-1] += ", ".join(items)
+    lines.append(f"conventions: {document['conventions']}")
+    for group in ("longitudinal", "lateral"):
+        entries = document[group]
+        if entries is None:
+            lines.append(f"{group}: not available for this condition")
+            continue
+        lines.append(f"{group}:")
+        for name, q in entries.items():
+            lines.append(f"  {name:<7} {q['value']:>13.6g}  {q['unit']:<14} {q['source']}")
+    return "\n".join(lines)
+
+
+def run_show(args: argparse.Namespace) -> int:
+    document = show_dict(args.aircraft, args.condition)
+    print(json.dumps(document, indent=2) if args.json else _format_show(document))
+    return 0
+
+
+def run_check(args: argparse.Namespace) -> int:
+    from analysis.aircraft import load_aircraft
+    from analysis.consistency import check_consistency
+
+    report = check_consistency(load_aircraft(args.file))
+    print(json.dumps(report.to_dict(), indent=2) if args.json else report.format())
+    return 0 if report.consistent else 1
