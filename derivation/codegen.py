@@ -48,6 +48,8 @@ def latex_name(symbol_name: str) -> str:
         return rf"\dot{{{inner}}}"
     if symbol_name.endswith("0") and symbol_name[:-1] in ALL_QUANTITIES:
         return ALL_QUANTITIES[symbol_name[:-1]].latex + "_0"
+    if symbol_name.endswith("dot0"):  # reference rate, e.g. x_Edot0 -> (\dot{x}_E)_0
+        return rf"\left({latex_name(symbol_name[:-1])}\right)_0"
     return sp.latex(sp.Symbol(symbol_name))
 
 

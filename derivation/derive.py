@@ -15,7 +15,7 @@ import tempfile
 from pathlib import Path
 
 from derivation.emit_casadi import casadi_module
-from derivation.emit_latex import form_tex, nonlinear_tex, perturbation_tex
+from derivation.emit_latex import form_tex, handout_tex, nonlinear_tex, perturbation_tex
 from derivation.emit_numpy import numpy_module, package_init, priming_module
 from derivation.emit_octave import octave_function
 from derivation.force_model import ForceModel
@@ -42,6 +42,7 @@ def render(model: ForceModel | None = None) -> dict[str, str]:
     files["casadi_models.py"] = casadi_module(all_forms)
     files["latex/nonlinear.tex"] = nonlinear_tex()
     files["latex/perturbation.tex"] = perturbation_tex(s, expand_first_order(s))
+    files["latex/derivation.tex"] = handout_tex(all_forms)
     modules = tuple(sorted(name[:-3] for name in files if name.endswith(".py")))
     files["__init__.py"] = package_init(modules)
     return dict(sorted(files.items()))

@@ -10,7 +10,12 @@ import sympy as sp
 
 from derivation.codegen import banner, latex_names
 from derivation.forms import Form
-from derivation.perturbation import ExpansionSteps, Setting, perturbation_symbols
+from derivation.perturbation import (
+    ExpansionSteps,
+    Setting,
+    matrices_from_linear,
+    perturbation_symbols,
+)
 from derivation.rigid_body import implicit_form, residuals, rigid_body_symbols
 
 ROW_TITLES = (
@@ -45,6 +50,7 @@ def nonlinear_tex() -> str:
 def perturbation_tex(setting: Setting, steps: ExpansionSteps) -> str:
     """The route-(a) steps: reference condition, trim equations, first-order equations."""
     dx, dxdot, du = perturbation_symbols(setting)
+    E, A, B = matrices_from_linear(setting, steps.linear)
     zero = sp.zeros(12, 1)
     names = latex_names(steps.zeroth_order, steps.first_order, steps.linear, dx, dxdot, du)
     names[steps.epsilon] = r"\varepsilon"
@@ -64,8 +70,9 @@ def perturbation_tex(setting: Setting, steps: ExpansionSteps) -> str:
         + _equation_rows(steps.zeroth_order, zero, names)
         + "% whose solution (the trim equations) is\n"
         + f"\\[ {trim} \\]\n"
-        + "% The terms of order epsilon^1, with the trim equations substituted:\n"
-        + _equation_rows(steps.linear, zero, names)
+        + "% The terms of order epsilon^1, with the trim equations substituted, rates on the left:\n"
+        + _equation_rows((E * dxdot).applyfunc(sp.expand), (A * dx + B * du).applyfunc(sp.expand),
+                         names)
     )
 
 
@@ -84,3 +91,23 @@ def form_tex(form: Form) -> str:
             + "\\begin{equation}\n"
             + f"{tex(form.M)} {tex(rates)} = {tex(form.A)} {tex(states)} + "
             + f"{tex(form.B)} {tex(inputs)}\n\\end{{equation}}\n")
+
+
+def handout_tex(forms: tuple[Form, ...]) -> str:
+    """A standalone document that inputs every fragment, in the order of the derivation."""
+    sections = [
+        ("Nonlinear rigid-body equations", "nonlinear"),
+        ("Small-perturbation expansion about steady rectilinear flight", "perturbation"),
+    ] + [(form.title, form.name) for form in forms]
+    body = "".join(f"\\section{{{title}}}\n\\input{{{name}}}\n\n" for title, name in sections)
+    return (_header("derivation.emit_latex", "Standalone handout: pdflatex derivation.tex")
+            + "\\documentclass[10pt]{article}\n"
+            + "\\usepackage[margin=15mm,landscape]{geometry}\n"
+            + "\\usepackage{amsmath}\n"
+            + "\\allowdisplaybreaks\n"
+            + "\\setcounter{MaxMatrixCols}{20}\n"
+            + "\\title{Small-perturbation equations of a rigid aircraft}\n"
+            + "\\date{}\n"
+            + "\\begin{document}\n\\maketitle\n\n"
+            + body
+            + "\\end{document}\n")

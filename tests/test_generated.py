@@ -245,3 +245,23 @@ def test_octave_functions_run_and_match_numpy():
                          capture_output=True, text=True, check=True)
     numbers = np.array(out.stdout.split(), dtype=float)
     np.testing.assert_allclose(numbers, np.concatenate(expected), rtol=1e-14, atol=1e-14)
+
+
+def test_latex_handout_compiles(tmp_path):
+    pdflatex = shutil.which("pdflatex")
+    if pdflatex is None:
+        if os.environ.get("SMALLPERT_REQUIRE_LATEX"):
+            pytest.fail("SMALLPERT_REQUIRE_LATEX is set but pdflatex is not installed")
+        pytest.skip("pdflatex is not installed (.ci/run installs it and requires this test)")
+    for path in (derive.GENERATED / "latex").glob("*.tex"):
+        shutil.copy(path, tmp_path / path.name)
+    out = subprocess.run([pdflatex, "-interaction=nonstopmode", "-halt-on-error",
+                          "derivation.tex"], cwd=tmp_path, capture_output=True, text=True,
+                         check=False)
+    assert out.returncode == 0, out.stdout[-2000:]
+    log = (tmp_path / "derivation.log").read_text(errors="replace")
+    # Every fragment was read: the handout inputs all of them.
+    for path in (derive.GENERATED / "latex").glob("*.tex"):
+        if path.name != "derivation.tex":
+            assert f"./{path.name}" in log
+    assert (tmp_path / "derivation.pdf").stat().st_size > 10_000
