@@ -255,13 +255,12 @@ def test_latex_handout_compiles(tmp_path):
         pytest.skip("pdflatex is not installed (.ci/run installs it and requires this test)")
     for path in (derive.GENERATED / "latex").glob("*.tex"):
         shutil.copy(path, tmp_path / path.name)
-    out = subprocess.run([pdflatex, "-interaction=nonstopmode", "-halt-on-error",
+    out = subprocess.run([pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-recorder",
                           "derivation.tex"], cwd=tmp_path, capture_output=True, text=True,
                          check=False)
     assert out.returncode == 0, out.stdout[-2000:]
-    log = (tmp_path / "derivation.log").read_text(errors="replace")
+    recorded = (tmp_path / "derivation.fls").read_text(errors="replace")
     # Every fragment was read: the handout inputs all of them.
     for path in (derive.GENERATED / "latex").glob("*.tex"):
-        if path.name != "derivation.tex":
-            assert f"./{path.name}" in log
+        assert f"INPUT ./{path.name}" in recorded
     assert (tmp_path / "derivation.pdf").stat().st_size > 10_000
