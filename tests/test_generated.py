@@ -259,8 +259,8 @@ def test_latex_handout_compiles(tmp_path):
                           "derivation.tex"], cwd=tmp_path, capture_output=True, text=True,
                          check=False)
     assert out.returncode == 0, out.stdout[-2000:]
-    recorded = (tmp_path / "derivation.fls").read_text(errors="replace")
+    recorded = set((tmp_path / "derivation.fls").read_text(errors="replace").splitlines())
     # Every fragment was read: the handout inputs all of them.
     for path in (derive.GENERATED / "latex").glob("*.tex"):
-        assert f"INPUT ./{path.name}" in recorded
+        assert {f"INPUT {path.name}", f"INPUT ./{path.name}"} & recorded, path.name
     assert (tmp_path / "derivation.pdf").stat().st_size > 10_000
