@@ -32,7 +32,7 @@ import statistics
 from dataclasses import asdict, dataclass, field
 
 from analysis.aircraft import Aircraft, Condition
-from analysis.axes import unprimed_from_primed
+from analysis.axes import stability_from_body, unprimed_from_primed
 from analysis.conversions import dimensional_from_dimensionless
 from analysis.derivative_names import (
     LATERAL_DIMENSIONAL,
@@ -133,27 +133,31 @@ class ConsistencyReport:
 
 
 def _rebuilt(condition: Condition, group: str, *, mass: float | None = None,
-             rotate: bool = True) -> dict[str, float]:
-    """The group's dimensional derivatives from the dimensionless set, with overrides."""
+             body_axes: bool = True) -> dict[str, float]:
+    """The group's dimensional derivatives from the dimensionless set, with overrides.
+
+    ``body_axes=False`` leaves them in stability axes (primed ones as angular accelerations,
+    which rotate without the inertias), the values of a file that skipped the rotation.
+    """
     names = LONGITUDINAL_DIMENSIONLESS if group == "longitudinal" else LATERAL_DIMENSIONLESS
     coefficients = {k: v for k, v in (condition.dimensionless or {}).items() if k in names}
     arguments = condition.conversion_arguments()
     if mass is not None:
         arguments["mass"] = mass
-    if not rotate:
-        arguments["alpha0"] = 0.0
-    return dimensional_from_dimensionless(
-        coefficients, thrust_inclination=condition.thrust_inclination, **arguments)
+    body = dimensional_from_dimensionless(
+        coefficients, thrust_inclination=condition.thrust_inclination, include_udot=True,
+        **arguments)
+    return body if body_axes else stability_from_body(body, condition.alpha0)
 
 
-def _rebuild_findings(condition: Condition, *, mass: float | None = None, rotate: bool = True,
-                      primed: bool = True) -> list[Finding]:
+def _rebuild_findings(condition: Condition, *, mass: float | None = None,
+                      body_axes: bool = True, primed: bool = True) -> list[Finding]:
     findings = []
     for group, names, given in (("longitudinal", LONGITUDINAL_DIMENSIONAL, "longitudinal"),
                                 ("lateral", LATERAL_DIMENSIONAL, "lateral")):
         if not (condition.has("dimensional", group) and condition.has("dimensionless", group)):
             continue
-        rebuilt = _rebuilt(condition, group, mass=mass, rotate=rotate)
+        rebuilt = _rebuilt(condition, group, mass=mass, body_axes=body_axes)
         if group == "lateral" and not primed:
             rebuilt = unprimed_from_primed(rebuilt, condition.Ix, condition.Iz, condition.Ixz)
         values = getattr(condition, given)
@@ -252,9 +256,9 @@ def _likely_causes(condition: Condition, findings: list[Finding]) -> list[str]:
             causes.append(
                 f"wrong weight: the data imply W = {mass * condition.g:,.0f} lbf "
                 f"(m = {mass:.2f} slug); the file says {condition.weight:,.0f} lbf")
-    if condition.alpha0 != 0.0 and fixes(_rebuild_findings(condition, rotate=False)):
-        causes.append("wrong axes: the dimensional values match the dimensionless set "
-                      "without the rotation to body axes at alpha0 (stability-axis values?)")
+    if condition.alpha0 != 0.0 and fixes(_rebuild_findings(condition, body_axes=False)):
+        causes.append("wrong axes: the dimensional values are those of the dimensionless set "
+                      "in stability axes; CR-2144's are body axes (rotate them by alpha0)")
     if condition.has("dimensionless", "lateral") and fixes(
             _rebuild_findings(condition, primed=False)):
         causes.append("unprimed values: the lateral L and N match the unprimed derivatives "

@@ -1,0 +1,50 @@
+"""Test helper: write aircraft TOML files from dictionaries (variants of the built-in F-104A).
+
+Only what the aircraft format uses: nested tables of strings, numbers and booleans.
+"""
+
+from __future__ import annotations
+
+import copy
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from analysis.aircraft import builtin_path
+
+
+def builtin_document(name: str = "f104a") -> dict[str, Any]:
+    """The built-in file as a dictionary (a fresh copy each call)."""
+    return copy.deepcopy(tomllib.loads(builtin_path(name).read_text(encoding="utf-8")))
+
+
+def _value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return repr(value)
+
+
+def dumps(document: dict[str, Any]) -> str:
+    """TOML text of a dictionary of scalars and nested tables."""
+    lines: list[str] = []
+
+    def emit(table: dict[str, Any], prefix: tuple[str, ...]) -> None:
+        scalars = {k: v for k, v in table.items() if not isinstance(v, dict)}
+        tables = {k: v for k, v in table.items() if isinstance(v, dict)}
+        if prefix:
+            lines.append("[" + ".".join(f'"{p}"' for p in prefix) + "]")
+        lines.extend(f'"{key}" = {_value(value)}' for key, value in scalars.items())
+        for key, value in tables.items():
+            emit(value, prefix + (key,))
+
+    emit(document, ())
+    return "\n".join(lines) + "\n"
+
+
+def write(tmp_path: Path, document: dict[str, Any], name: str = "aircraft.toml") -> Path:
+    """Write the document to tmp_path/name and return the path."""
+    path = tmp_path / name
+    path.write_text(dumps(document), encoding="utf-8")
+    return path
