@@ -1,0 +1,74 @@
+"""Nonlinear against linear responses: the linear model's error by input amplitude."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from analysis.aircraft import load_aircraft
+from analysis.trim import trim_condition
+from analysis.validity import amplitude_study, error_table, simulate, write_study
+
+
+@pytest.fixture(scope="module")
+def level():
+    f104a = load_aircraft("f104a")
+    return trim_condition(f104a, f104a.condition("FC1"))
+
+
+@pytest.fixture(scope="module")
+def study(level):
+    return amplitude_study(level, {"elevator doublet": (0.25, 0.5),
+                                   "aileron pulse": (0.5, 1.0)})
+
+
+def test_small_inputs_agree(study):
+    # A quarter-degree doublet and a half-degree pulse are small perturbations: the linear
+    # model's peak error is a fraction of a percent of the peak response.
+    for responses in study.values():
+        assert max(responses[0].errors().values()) < 0.005
+
+
+def test_elevator_error_grows_in_proportion_to_amplitude(study):
+    # The first neglected terms of a longitudinal response are quadratic in the input, so
+    # the relative error doubles when the amplitude doubles (10 % allows the cubic terms).
+    small, large = study["elevator doublet"]
+    for name in ("alpha", "theta", "V"):
+        assert large.errors()[name] / small.errors()[name] == pytest.approx(2.0, rel=0.1)
+
+
+def test_aileron_error_grows_with_the_square_of_amplitude(study):
+    # Lateral responses are odd in the aileron (mirror symmetry of the aircraft), so the
+    # quadratic terms vanish and the relative error grows as the amplitude squared.
+    small, large = study["aileron pulse"]
+    for name in ("phi", "p", "beta"):
+        assert large.errors()[name] / small.errors()[name] == pytest.approx(4.0, rel=0.15)
+
+
+def test_no_input_stays_at_trim(level):
+    # A zero-amplitude manoeuvre leaves the nonlinear model at its trim (a steady state to
+    # rounding; the integrator's 1e-10 tolerances over 20 s allow ~1e-8 deg of drift) and
+    # the linear model exactly at zero.
+    response = simulate(level, "elevator doublet", 0.0)
+    assert max(np.max(np.abs(v)) for v in response.nonlinear.values()) < 1e-6
+    assert max(np.max(np.abs(v)) for v in response.linear.values()) == 0.0
+
+
+def test_table_rows(study):
+    rows = error_table(study)
+    assert [row["amplitude_deg"] for row in rows] == [0.25, 0.5, 0.5, 1.0]
+    assert rows[0]["input"] == "delta_e"
+    # Peak alpha per degree of doublet: the short period's response, about 1.7 deg/deg.
+    assert rows[0]["peak_response"]["alpha"] / 0.25 == pytest.approx(1.7, rel=0.1)
+
+
+def test_study_is_written_atomically(level, study, tmp_path):
+    paths = write_study(level, tmp_path, study)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["validity.md", "validity.png",
+                                                          "validity.svg"]
+    assert all(p.stat().st_size > 0 for p in paths)
+    text = (tmp_path / "validity.md").read_text(encoding="utf-8")
+    assert "| 0.25 |" in text and "elevator doublet" in text
+    assert math.isfinite(float(text.split("| 0.25 | ")[1].split(" %")[0]))
