@@ -207,9 +207,10 @@ def validity_figure(study: dict[str, list[Response]]) -> Any:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(1, 3, figsize=(15, 4.5), constrained_layout=True)
-    for axis, (manoeuvre, output) in zip(axes[:2], (("elevator doublet", "alpha"),
-                                                    ("aileron pulse", "phi"))):
+    panels = [(m, MANOEUVRES[m]["outputs"][0]) for m in MANOEUVRES if m in study]
+    figure, axes = plt.subplots(1, len(panels) + 1, figsize=(5 * len(panels) + 5, 4.5),
+                                constrained_layout=True)
+    for axis, (manoeuvre, output) in zip(axes[:-1], panels):
         colours = plt.cm.viridis(np.linspace(0, 0.9, len(study[manoeuvre])))
         for colour, response in zip(colours, study[manoeuvre]):
             scale = 1.0 / response.amplitude_deg
@@ -222,7 +223,7 @@ def validity_figure(study: dict[str, list[Response]]) -> Any:
         axis.set_title(f"{manoeuvre}: nonlinear (solid) vs linear (dashed)")
         axis.legend(title="amplitude", fontsize=8)
         axis.grid(True, alpha=0.3)
-    axis = axes[2]
+    axis = axes[-1]
     for manoeuvre, responses in study.items():
         amplitudes = [r.amplitude_deg for r in responses]
         for output in MANOEUVRES[manoeuvre]["outputs"][:2]:
