@@ -469,7 +469,7 @@ class Check:
 
     def to_dict(self) -> dict:
         """Return a JSON-ready dict."""
-        return {"name": self.name, "passed": self.passed, "error": self.error,
+        return {"name": self.name, "passed": bool(self.passed), "error": self.error,
                 "tolerance": self.tolerance, "detail": self.detail}
 
 
@@ -513,10 +513,13 @@ def check_channel(
         checks.append(Check("DC gain = -C A^-1 B + D", True, None, 1e-9,
                             "not applicable: A is singular (integrator state cancelled)"))
     else:
-        state_space_dc = float(-c @ np.linalg.solve(A, b) + d)
-        # A zero at the origin makes the DC gain exactly 0 in factored form; the state space
-        # gives rounding noise then, judged against the size of G(jω) over the band.
-        reference = abs(state_space_dc) if factored_dc != 0.0 else float(np.max(np.abs(direct)))
+        x_dc = np.linalg.solve(A, b)
+        state_space_dc = float(-c @ x_dc + d)
+        # Rounding in c·x is relative to Σ|c_i x_i| (α = (U0 w − W0 u)/V² nearly cancels for
+        # thrust); a zero at the origin makes the factored DC gain exactly 0, and the state
+        # space then gives rounding noise, judged against the size of G(jω) over the band.
+        reference = (max(abs(state_space_dc), float(np.abs(c) @ np.abs(x_dc)))
+                     if factored_dc != 0.0 else float(np.max(np.abs(direct))))
         error = abs(factored_dc - state_space_dc) / max(reference, 1e-300)
         checks.append(Check("DC gain = -C A^-1 B + D", error <= 1e-9, error, 1e-9,
                             f"factored {factored_dc:.10g}, state space {state_space_dc:.10g}"))
@@ -560,6 +563,35 @@ def _matching_distance(a: ComplexArray, b: ComplexArray) -> float:
     return worst
 
 
+def prune_idle_integrators(M: FloatArray, A: FloatArray, b: FloatArray, c: FloatArray
+                           ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Drop states that drive nothing and are not observed (e.g. y_E for a ψ output).
+
+    A state j whose column of A is zero, whose ẋ_j appears in no other equation and which
+    the output does not read is unobservable; removing its row and column is exact, where
+    cancelling its origin pole against a computed zero would leave a ~1e-13 residue.
+
+    Examples
+    --------
+    >>> A = np.array([[-1.0, 0.0], [1.0, 0.0]])
+    >>> prune_idle_integrators(np.eye(2), A, np.array([1.0, 0.0]), np.array([1.0, 0.0]))[1]
+    array([[-1.]])
+    """
+    keep = list(range(A.shape[0]))
+    changed = True
+    while changed:
+        changed = False
+        for j in keep:
+            others = [i for i in keep if i != j]
+            if (c[j] == 0.0 and not np.any(A[np.ix_(keep, [j])])
+                    and not np.any(M[np.ix_(others, [j])])):
+                keep.remove(j)
+                changed = True
+                break
+    index = np.ix_(keep, keep)
+    return M[index], A[index], b[keep], c[keep]
+
+
 def transfer_function(model, input_name: str, output_name: str) -> FactoredTransferFunction:
     """Return the factored transfer function output/input of a :class:`LinearModel`.
 
@@ -573,13 +605,14 @@ def transfer_function(model, input_name: str, output_name: str) -> FactoredTrans
     ['quadratic', 'quadratic']
     """
     b, c, d = model.channel(input_name, output_name)
-    return factor_channel(model.M, model.A, b, c, d, input_name=input_name,
+    M, A, b, c = prune_idle_integrators(model.M, model.A, b, c)
+    return factor_channel(M, A, b, c, d, input_name=input_name,
                           output_name=output_name, input_unit=model.units.get(input_name, ""),
                           output_unit=model.units.get(output_name, ""))
 
 
 def check_transfer_function(model, tf: FactoredTransferFunction) -> tuple[Check, ...]:
-    """Run :func:`check_channel` for a transfer function of ``model``.
+    """Run :func:`check_channel` for a transfer function of ``model`` (idle states pruned).
 
     Examples
     --------
@@ -590,7 +623,8 @@ def check_transfer_function(model, tf: FactoredTransferFunction) -> tuple[Check,
     True
     """
     b, c, d = model.channel(tf.input, tf.output)
-    return check_channel(tf, model.M, model.A, b, c, d)
+    M, A, b, c = prune_idle_integrators(model.M, model.A, b, c)
+    return check_channel(tf, M, A, b, c, d)
 
 
 def to_control(tf: FactoredTransferFunction):

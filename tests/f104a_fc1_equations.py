@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 G = 32.174  # ft/s², standard gravity (reference file)
-V = 0.257 * 1116.4  # ft/s, Mach 0.257 at sea level (FC1 table)
+V = 286.9  # ft/s, true airspeed at Mach 0.257, sea level (FC1 table: 0.257 × 1116.4)
 ALPHA0 = math.radians(2.3)  # rad, trim α0 = θ0 (FC1 table)
 THETA0 = ALPHA0
 U0 = V * math.cos(ALPHA0)
