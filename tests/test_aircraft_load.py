@@ -1,0 +1,190 @@
+"""Loading aircraft files: the built-in F-104A, unit systems, axes and spelling options.
+
+Reference values: NASA CR-2144 F-104A data from the project's reference file (typed in here
+again, so the built-in file is checked against an independent copy). Unit factors in the SI
+test are the exact definitions (international foot 0.3048 m, pound 0.45359237 kg, standard
+gravity 9.80665 m/s²), independent of pint.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from aircraft_files import builtin_document, write
+from analysis.aircraft import load_aircraft
+from analysis.axes import stability_from_body_inertia, unprimed_from_primed
+
+V_FC1 = 0.257 * 1116.4
+CR2144_FC1 = {  # reference file, dimensional table [A]
+    "Xu": -0.0737, "Xw": 0.0631, "Zu": -0.204, "Zw": -0.570, "Mu": 0.000294,
+    "Mw": -0.00732, "Mwdot": -0.000304, "Mq": -0.317, "Xde": 1.19, "Zde": -29.7,
+    "Mde": -4.79, "XdT": 0.00228, "ZdT": 0.994e-4, "Xwdot": 0.0, "Xq": 0.0, "Zwdot": 0.0,
+    "Zq": 0.0, "MdT": 0.0,
+    "Yv": -0.178, "Lbeta": -20.9, "Nbeta": 2.68, "Lp": -1.38, "Np": -0.0993, "Lr": 1.16,
+    "Nr": -0.157, "Yda": 0.0, "Lda": 4.76, "Nda": 0.266, "Ydr": 0.0317 * V_FC1,
+    "Ldr": 5.35, "Ndr": -0.923, "Yp": 0.0, "Yr": 0.0,
+}
+
+
+def test_builtin_f104a_conditions_in_file_order():
+    aircraft = load_aircraft("f104a")
+    assert list(aircraft.conditions) == ["FC1", "M0.8", "M1.1"]
+    assert (aircraft.S, aircraft.b, aircraft.cbar) == (196.1, 21.94, 9.55)
+    assert aircraft.condition() is aircraft.conditions["FC1"]
+
+
+def test_fc1_mass_properties_and_trim():
+    fc1 = load_aircraft("f104a").condition("FC1")
+    assert fc1.weight == 14126.0 and fc1.g == 32.174
+    assert fc1.mass == pytest.approx(14126.0 / 32.174, rel=1e-15)
+    assert (fc1.Ix, fc1.Iy, fc1.Iz, fc1.Ixz) == (3582.0, 55802.0, 56669.0, 2658.0)
+    assert fc1.alpha0 == pytest.approx(math.radians(2.3), rel=1e-15)
+    assert fc1.theta0 == fc1.alpha0 and fc1.gamma0 == 0.0
+    assert fc1.U0 == pytest.approx(V_FC1 * math.cos(fc1.alpha0), rel=1e-4)  # 286.9 printed
+    assert math.hypot(fc1.U0, fc1.W0) == pytest.approx(fc1.airspeed, rel=1e-15)
+    assert fc1.density == 0.0023769 and fc1.mach == 0.257
+
+
+def test_fc1_dimensional_derivatives_are_the_cr2144_table():
+    fc1 = load_aircraft("f104a").condition()
+    values = {**fc1.longitudinal, **fc1.lateral}
+    # Ydr comes from Y*δr = 0.0317 times the file's V = 286.9 (the reference's 0.257·1116.4
+    # is 286.91): 4e-5 relative.
+    for name, expected in CR2144_FC1.items():
+        assert values[name] == pytest.approx(expected, rel=1e-4, abs=0.0), name
+    assert fc1.provenance["Xu"].startswith("A") and fc1.provenance["CLa"].startswith("B")
+
+
+def test_parameters_are_the_generated_keyword_arguments():
+    longitudinal = pytest.importorskip("generated.longitudinal")
+    lateral = pytest.importorskip("generated.lateral")
+    fc1 = load_aircraft("f104a").condition()
+    assert tuple(fc1.longitudinal_parameters()) == longitudinal.PARAMETERS
+    assert tuple(fc1.lateral_parameters()) == lateral.PARAMETERS
+    assert tuple(load_aircraft("f104a").condition("M1.1").lateral_parameters()) == \
+        lateral.PARAMETERS
+
+
+def test_fc1_lateral_roots_through_the_loader():
+    # Reference file [A]: roll 1/T_R = 1.860 1/s and Dutch roll ζ = −0.0344, ω = 2.096 rad/s
+    # recomputed from the dimensional table; 0.5 % covers the printed figures.
+    lateral = pytest.importorskip("generated.lateral")
+    M, A, _ = lateral.matrices(**load_aircraft("f104a").condition().lateral_parameters())
+    roots = np.linalg.eigvals(np.linalg.solve(M, A))
+    real = sorted(roots[np.abs(roots.imag) < 1e-9].real)
+    assert real[0] == pytest.approx(-1.860, rel=0.005)
+    pair = roots[roots.imag > 1e-9][0]
+    assert abs(pair) == pytest.approx(2.096, rel=0.005)
+    assert -pair.real / abs(pair) == pytest.approx(-0.0344, rel=0.02)
+
+
+def test_lateral_only_conditions():
+    aircraft = load_aircraft("f104a")
+    for name, mach, alpha_deg, Lbeta in (("M0.8", 0.8, 2.0, -146.0), ("M1.1", 1.1, 1.0, -363.0)):
+        condition = aircraft.condition(name)
+        assert condition.has_lateral and not condition.has_longitudinal
+        assert condition.mass is None and condition.Ix is None and condition.dimensionless is None
+        # Sea-level standard speed of sound 340.294 m/s = 1116.45 ft/s (US 1976 atmosphere).
+        assert condition.airspeed == pytest.approx(mach * 1116.45, rel=1e-4)
+        assert condition.alpha0 == pytest.approx(math.radians(alpha_deg), rel=1e-15)
+        assert condition.lateral["Lbeta"] == Lbeta
+
+
+def test_loading_the_builtin_file_needs_neither_pint_nor_sympy():
+    code = ("import sys; from analysis.aircraft import load_aircraft; "
+            "c = load_aircraft('f104a').condition(); c.longitudinal_parameters(); "
+            "c.lateral_parameters(); print(sorted({'pint', 'sympy', 'numpy'} & set(sys.modules)))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True)
+    assert result.stdout.strip() == "[]"
+
+
+def _fc1_file(tmp_path, change, name="a.toml"):
+    document = builtin_document()
+    fc1 = document["conditions"]["FC1"]
+    change(document, fc1)
+    document["conditions"] = {"FC1": fc1}
+    return load_aircraft(str(write(tmp_path, document, name))).condition()
+
+
+def test_si_file_and_unit_strings_give_the_same_condition(tmp_path):
+    ft, lbf = 0.3048, 0.45359237 * 9.80665
+    slug = lbf / ft  # kg: 1 lbf = 1 slug·ft/s²
+
+    def to_si(document, fc1):
+        document["units"] = "SI"
+        document["geometry"] = {"S": 196.1 * ft**2, "b": 21.94 * ft, "cbar": 9.55 * ft}
+        fc1["density"] = 0.0023769 * slug / ft**3
+        fc1["airspeed"] = 286.9 * ft
+        fc1["weight"] = 14126 * lbf
+        for key in ("Ix", "Iy", "Iz", "Ixz"):
+            fc1[key] = fc1[key] * slug * ft**2
+        fc1["alpha0"] = "2.3 deg"
+        dimensional = fc1["dimensional"]
+        for key in ("Xde", "Zde", "Ybeta"):
+            dimensional[key] *= ft
+        for key in ("XdT", "ZdT"):
+            dimensional[key] *= ft / lbf
+        for key in ("Mu", "Mw", "Mwdot"):
+            dimensional[key] /= ft
+        fc1["dimensionless"]["Cma"] = f"{-0.64 * math.pi / 180!r} /deg"
+
+    si = _fc1_file(tmp_path, to_si)
+    us = load_aircraft("f104a").condition()
+    for attribute in ("density", "airspeed", "weight", "mass", "Ix", "Iy", "Iz", "Ixz",
+                      "alpha0", "U0", "W0"):
+        assert getattr(si, attribute) == pytest.approx(getattr(us, attribute), rel=1e-12)
+    assert si.aircraft.S == pytest.approx(196.1, rel=1e-12)
+    for name, value in {**us.longitudinal, **us.lateral}.items():
+        assert {**si.longitudinal, **si.lateral}[name] == pytest.approx(value, rel=1e-12), name
+    assert si.dimensionless["Cma"] == pytest.approx(-0.64, rel=1e-12)
+
+
+def test_stability_axis_inertias_are_rotated_to_body_axes(tmp_path):
+    stability = stability_from_body_inertia(3582.0, 56669.0, 2658.0, math.radians(2.3))
+
+    def give_stability(document, fc1):
+        fc1["inertia_axes"] = "stability"
+        fc1["Ix"], fc1["Iz"], fc1["Ixz"] = stability
+
+    condition = _fc1_file(tmp_path, give_stability)
+    assert (condition.Ix, condition.Iz, condition.Ixz) == pytest.approx(
+        (3582.0, 56669.0, 2658.0), rel=1e-12)
+
+
+def test_unprimed_values_are_primed_on_loading(tmp_path):
+    fc1_loaded = load_aircraft("f104a").condition()
+    unprimed = unprimed_from_primed(fc1_loaded.lateral, 3582.0, 56669.0, 2658.0)
+
+    def give_unprimed(document, fc1):
+        fc1["dimensional"]["lateral_primed"] = False
+        for name in ("Lbeta", "Lp", "Lr", "Lda", "Ldr", "Nbeta", "Np", "Nr", "Nda", "Ndr"):
+            fc1["dimensional"][name] = unprimed[name]
+
+    condition = _fc1_file(tmp_path, give_unprimed)
+    for name, value in fc1_loaded.lateral.items():
+        assert condition.lateral[name] == pytest.approx(value, rel=1e-12), name
+
+
+def test_ybeta_alone_and_dimensionless_alone(tmp_path):
+    def ybeta_only(document, fc1):
+        fc1["dimensional"].pop("Yv")
+        fc1.pop("dimensionless")
+
+    condition = _fc1_file(tmp_path, ybeta_only)
+    assert condition.lateral["Yv"] == pytest.approx(-51.1 / 286.9, rel=1e-15)
+    assert condition.provenance["Yv"].startswith("from Ybeta")
+
+    def dimensionless_only(document, fc1):
+        fc1.pop("dimensional")
+
+    condition = _fc1_file(tmp_path, dimensionless_only, "b.toml")
+    assert condition.provenance["Zw"] == "computed from the dimensionless set"
+    # The conversion rebuilds CR-2144's table (tests/test_conversions.py): here 0.3 %.
+    assert condition.longitudinal["Zw"] == pytest.approx(-0.570, rel=0.003)
+    assert condition.lateral["Lbeta"] == pytest.approx(-20.9, rel=0.003)
