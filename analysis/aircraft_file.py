@@ -275,10 +275,10 @@ def _check_mass_properties(record: ConditionRecord, where: str) -> None:
                              "(or 'mach' together with 'altitude')")
     if "alpha0" not in values:
         raise SmallpertError(f"{where}: missing key 'alpha0': expected the trim angle of attack")
-    if all(key in values for key in ("Ix", "Iz", "Ixz")):
-        if values["Ix"] * values["Iz"] <= values["Ixz"] ** 2:
-            raise SmallpertError(f"{where}: keys 'Ix', 'Iz', 'Ixz': expected Ix·Iz > Ixz² "
-                                 "(a positive-definite inertia tensor)")
+    inertias = [values.get(key) for key in ("Ix", "Iz", "Ixz")]
+    if None not in inertias and inertias[0] * inertias[1] <= inertias[2] ** 2:
+        raise SmallpertError(f"{where}: keys 'Ix', 'Iz', 'Ixz': expected Ix·Iz > Ixz² "
+                             "(a positive-definite inertia tensor)")
 
 
 def _check_groups(record: ConditionRecord, where: str) -> None:

@@ -173,7 +173,7 @@ class UnitSystem:
         registry = _registry()
         try:
             units = registry.parse_units(unit_text.replace("per ", "/ "))
-        except Exception:  # pint raises many types (syntax, tokenize, undefined unit)
+        except Exception:  # noqa: BLE001 - pint's parser raises many types (syntax, tokenize, undefined)
             raise SmallpertError(
                 f"{where}: unit {unit_text!r} does not parse; expected {internal}"
             ) from None

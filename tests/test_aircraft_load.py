@@ -14,8 +14,8 @@ import sys
 
 import numpy as np
 import pytest
-
 from aircraft_files import builtin_document, write
+
 from analysis.aircraft import load_aircraft
 from analysis.axes import stability_from_body_inertia, unprimed_from_primed
 

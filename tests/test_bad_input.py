@@ -7,15 +7,16 @@ either load or raise SmallpertError, never another exception.
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from aircraft_files import builtin_document, dumps
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aircraft_files import builtin_document, dumps
 from analysis.aircraft import builtin_path, load_aircraft
 from analysis.cli import main
 from analysis.commands.data import show_dict
@@ -157,7 +158,8 @@ def test_cli_prints_one_line_and_exits_2(tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text(VALID_TEXT.replace("Ix = 3582", 'Ix = "3582 ft"'), encoding="utf-8")
     result = subprocess.run([sys.executable, "-m", "analysis.cli", "data", "show", str(path)],
-                            capture_output=True, text=True, cwd=Path(__file__).parent.parent)
+                            capture_output=True, text=True, cwd=Path(__file__).parent.parent,
+                            check=False)
     assert result.returncode == 2
     assert result.stdout == ""
     assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
@@ -171,7 +173,7 @@ LINES = VALID_TEXT.splitlines()
 VALUE_LINES = [i for i, line in enumerate(LINES) if "=" in line and not line.startswith("#")]
 REPLACEMENTS = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True).map(
-        lambda x: {float("inf"): "inf", float("-inf"): "-inf"}.get(x, "nan" if x != x else repr(x))),
+        lambda x: "nan" if math.isnan(x) else {math.inf: "inf", -math.inf: "-inf"}.get(x, repr(x))),
     st.integers(min_value=-10**30, max_value=10**30).map(str),
     st.sampled_from(['"12 ft"', '"1 /deg"', '"3 slug*ft**2"', '"2 deg"', '"x"', '""', "true",
                      "[1, 2]", "{a = 1}", '"1e999 lbf"', '"5 kg"', '"-3 N"', "1979-05-27",

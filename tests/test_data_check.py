@@ -12,8 +12,8 @@ import math
 from pathlib import Path
 
 import pytest
-
 from aircraft_files import builtin_document, write
+
 from analysis.aircraft import load_aircraft
 from analysis.axes import stability_from_body, unprimed_from_primed
 from analysis.cli import main

@@ -84,16 +84,17 @@ def show_dict(aircraft_spec: str, condition_name: str | None = None) -> dict[str
                for key in ("alpha0", "gamma0", "theta0")},
             "U0": _quantity(condition.U0, "ft/s"), "W0": _quantity(condition.W0, "ft/s"),
         },
-        "conventions": "body axes; X/m, Z/m, Y/m, M/Iy; lateral L and N primed with the body "
-                       "inertias; Yda, Ydr in ft/s**2 per rad (= V * CR-2144's Y*delta)",
+        "conventions": ("body axes; X/m, Z/m, Y/m, M/Iy; lateral L and N primed with the body "
+                        "inertias; Yda, Ydr in ft/s**2 per rad (= V * CR-2144's Y*delta)"),
         "longitudinal": group(condition.has_longitudinal, lambda: condition.longitudinal),
         "lateral": group(condition.has_lateral, lambda: condition.lateral),
     }
 
 
 def _format_show(document: dict) -> str:
-    lines = [f"{document['aircraft']} ({document['file']}), condition "
-             f"'{document['condition']}': {document['description']}"]
+    heading = (f"{document['aircraft']} ({document['file']}), condition "
+               f"'{document['condition']}': {document['description']}")
+    lines = [heading]
 
     def value(q: dict) -> str:
         return "not given" if q["value"] is None else f"{q['value']:.6g} {q['unit']}"
