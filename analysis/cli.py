@@ -13,6 +13,7 @@ from analysis.errors import SmallpertError
 COMMAND_MODULES: tuple[str, ...] = (
     "derive",
     "data",
+    "trim", "linearize", "validity",
 )
 
 

@@ -130,3 +130,15 @@ def test_comparison_needs_a_wings_level_trim(f104a):
     turn = trim_condition(f104a, f104a.condition("FC1"), turn_rate=math.radians(2.0))
     with pytest.raises(SmallpertError, match="wings-level"):
         symbolic_matrices(turn)
+
+
+def test_linearize_command_compare_json(capsys):
+    import json
+
+    from analysis.cli import main
+
+    assert main(["linearize", "f104a", "--compare", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    difference = document["max_relative_difference"]
+    assert difference["ad_vs_symbolic"] < 1e-9
+    assert difference["finite_difference_vs_symbolic"] > difference["ad_vs_symbolic"]

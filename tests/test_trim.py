@@ -150,3 +150,28 @@ def test_nonpositive_airspeed_is_a_clear_error(f104a, fc1):
 def test_lateral_only_condition_is_a_clear_error(f104a):
     with pytest.raises(SmallpertError, match="M0.8"):
         nonlinear_model(f104a, f104a.condition("M0.8"))
+
+
+def test_trim_command_json(capsys):
+    import json
+
+    from analysis.cli import main
+
+    assert main(["trim", "f104a", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    # The same numbers as the API (CR-2144 FC1, tolerances as above).
+    assert document["alpha_deg"] == pytest.approx(2.3, abs=0.1)
+    assert document["theta_deg"] == pytest.approx(document["alpha_deg"], abs=1e-9)
+    assert document["thrust"]["unit"] == "lbf"
+    assert document["thrust"]["value"] == pytest.approx(5051.0, rel=1e-3)
+    assert document["residual_norm"] < 1e-12
+    assert "elevator_deg" in document
+
+
+def test_trim_command_infeasible_exits_2_with_one_line(capsys):
+    from analysis.cli import main
+
+    assert main(["trim", "f104a", "--airspeed", "100", "--altitude", "0"]) == 2
+    error = capsys.readouterr().err
+    assert error.startswith("smallpert trim: error: ") and error.count("\n") == 1
+    assert "residuals" in error

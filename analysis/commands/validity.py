@@ -1,0 +1,43 @@
+"""``smallpert validity``: the linear model's error against input amplitude (figure, table)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "validity",
+        help="nonlinear vs linear responses at increasing input amplitudes",
+        description="Trim the nonlinear model, then drive it and its linearisation with "
+                    "elevator doublets and aileron pulses of increasing amplitude; print "
+                    "the linear model's peak error per output and, with --out, write "
+                    "validity.png, validity.svg and validity.md there.",
+    )
+    parser.add_argument("aircraft", metavar="AIRCRAFT",
+                        help="built-in name (e.g. f104a) or path to an aircraft TOML file")
+    parser.add_argument("--condition", metavar="C", help="flight condition (default: the first)")
+    parser.add_argument("--out", metavar="DIR", help="directory for the figure and table")
+    parser.add_argument("--json", action="store_true", help="print JSON instead of text")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from analysis.aircraft import load_aircraft
+    from analysis.trim import trim_condition
+    from analysis.validity import amplitude_study, error_table, markdown_table, write_study
+
+    aircraft = load_aircraft(args.aircraft)
+    trim = trim_condition(aircraft, aircraft.condition(args.condition))
+    study = amplitude_study(trim)
+    rows = error_table(study)
+    written = [] if args.out is None else [str(p) for p in write_study(trim, args.out, study)]
+    if args.json:
+        print(json.dumps({"condition": trim.model.aero.label, "rows": rows,
+                          "written": written}, indent=2))
+        return 0
+    print(markdown_table(rows))
+    for path in written:
+        print(f"wrote {path}")
+    return 0
