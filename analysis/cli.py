@@ -14,6 +14,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "derive",
     "data",
     "trim", "linearize", "validity",
+    "analyze", "modes", "tf",
 )
 
 

@@ -1,0 +1,45 @@
+"""``smallpert analyze``: figures, a Markdown report and a JSON summary of one condition."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "analyze",
+        help="linear analysis report of a condition (default: the built-in F-104A, FC1)",
+        description="Modes, factored transfer functions with consistency checks, residues, "
+                    "step responses, pole-zero map and Bode plots, written into DIR.",
+    )
+    parser.add_argument("aircraft", metavar="AIRCRAFT", nargs="?", default="f104a",
+                        help="built-in aircraft name or path to a TOML file (default: f104a)")
+    parser.add_argument("--condition", metavar="C", default=None,
+                        help="flight condition name (default: the file's first)")
+    parser.add_argument("--out", metavar="DIR", default="smallpert-report",
+                        help="output directory (default: ./smallpert-report)")
+    parser.add_argument("--no-figures", action="store_true",
+                        help="write only report.md and summary.json")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import sys
+
+    from analysis.aircraft import load_aircraft
+    from analysis.report import analyze_condition, divergence_statement, write_report
+
+    aircraft = load_aircraft(args.aircraft)
+    condition = aircraft.condition(args.condition)
+    analysis = analyze_condition(aircraft, condition)
+    for reason in analysis.omitted.values():
+        print(f"smallpert analyze: {reason}", file=sys.stderr)
+    written = write_report(analysis, args.out, figures=not args.no_figures)
+    print(f"{aircraft.name}, condition {condition.name}: {divergence_statement(analysis)}")
+    for path in written:
+        print(f"wrote {path}")
+    if not analysis.all_checks_pass():
+        print("smallpert analyze: some consistency checks failed; see report.md",
+              file=sys.stderr)
+        return 1
+    return 0

@@ -1,0 +1,63 @@
+"""``smallpert tf``: one factored transfer function, in CR-2144's form, with its checks."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "tf",
+        help="factored transfer function output/input (gain, 1/T, zeta and omega factors)",
+        description="Transfer function of one channel from eigenvalue poles and transmission "
+                    "zeros, with the consistency checks (poles, DC gain, frequency response).",
+    )
+    parser.add_argument("aircraft", metavar="AIRCRAFT",
+                        help="built-in aircraft name (e.g. f104a) or path to a TOML file")
+    parser.add_argument("--condition", metavar="C", default=None,
+                        help="flight condition name (default: the file's first)")
+    parser.add_argument("--input", required=True, metavar="X",
+                        help="input: delta_e, delta_T, delta_a or delta_r")
+    parser.add_argument("--output", required=True, metavar="Y",
+                        help="output: a state (u, w, q, theta, beta, p, r, phi, psi, h, ...) "
+                             "or alpha, gamma, V")
+    parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import json
+
+    from analysis.aircraft import load_aircraft
+    from analysis.errors import SmallpertError
+    from analysis.statespace import lateral_system, longitudinal_system
+    from analysis.transfer import check_transfer_function, transfer_function
+
+    aircraft = load_aircraft(args.aircraft)
+    condition = aircraft.condition(args.condition)
+    families = {"longitudinal": ("delta_e", "delta_T"), "lateral": ("delta_a", "delta_r")}
+    family = next((f for f, inputs in families.items() if args.input in inputs), None)
+    if family is None:
+        raise SmallpertError(f"{aircraft.label}: input {args.input!r} unknown; expected one of "
+                             f"{', '.join(i for inputs in families.values() for i in inputs)}")
+    if not getattr(condition, f"has_{family}"):
+        raise SmallpertError(f"{aircraft.label}: condition {condition.name!r} has no {family} "
+                             f"derivatives, needed for input {args.input!r}")
+    build = longitudinal_system if family == "longitudinal" else lateral_system
+    model = build(condition)
+    if args.output not in model.outputs:
+        model = build(condition, extended=True)
+    tf = transfer_function(model, args.input, args.output)
+    checks = check_transfer_function(model, tf)
+    if args.json:
+        print(json.dumps(tf.to_dict() | {"checks": [c.to_dict() for c in checks]}, indent=2))
+    else:
+        print(f"{aircraft.name}, {condition.name}: {tf.output}/{tf.input} "
+              f"[{tf.output_unit} per {tf.input_unit}]")
+        print(f"  {tf}")
+        for check in checks:
+            verdict = "pass" if check.passed else "FAIL"
+            error = "n/a" if check.error is None else f"{check.error:.2g}"
+            print(f"  {verdict}: {check.name} (error {error}, tolerance {check.tolerance:g}; "
+                  f"{check.detail})")
+    return 0 if all(c.passed for c in checks) else 1

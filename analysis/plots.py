@@ -1,0 +1,159 @@
+"""Figures of the linear analysis (matplotlib, Agg backend), written atomically as PNG and SVG.
+
+Every axis carries a unit. Angles are shown in degrees and steps are 1° of control
+deflection or 1000 lbf of thrust: display conversions happen here, at the edge.
+
+- :func:`step_figure`: the seed report's Figure 1 (θ/δe, θ/δT, φ/δa, ψ/δa, φ/δr, ψ/δr open
+  loop) done right: angles rather than rates, true units, a window chosen from the modes;
+- :func:`pole_zero_figure`: poles and transmission zeros, one panel per model;
+- :func:`bode_figure`: magnitude and phase of the same six transfer functions.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from analysis.responses import Horizons, step_response
+from analysis.transfer import FactoredTransferFunction
+
+SYMBOLS = {"theta": "θ", "phi": "φ", "psi": "ψ", "beta": "β", "alpha": "α", "gamma": "γ",
+           "delta_e": "δe", "delta_T": "δT", "delta_a": "δa", "delta_r": "δr", "q": "q",
+           "p": "p", "r": "r", "u": "u", "w": "w", "V": "V", "h": "h", "x_E": "x_E",
+           "y_E": "y_E"}
+# Display unit and factor from the internal unit (US customary, rad).
+DISPLAY = {"rad": ("deg", 180.0 / math.pi), "rad/s": ("deg/s", 180.0 / math.pi),
+           "ft/s": ("ft/s", 1.0), "ft": ("ft", 1.0), "lbf": ("lbf", 1.0)}
+# Step size and its label per input unit.
+STEP = {"rad": (math.radians(1.0), "1°"), "lbf": (1000.0, "1000 lbf")}
+
+
+def symbol(name: str) -> str:
+    """Return the display symbol of a signal name (``"delta_e"`` -> ``"δe"``)."""
+    return SYMBOLS.get(name, name)
+
+
+def save_figure(figure, directory: Path | str, stem: str) -> list[Path]:
+    """Write ``figure`` as ``stem.png`` and ``stem.svg`` in ``directory``, atomically.
+
+    Each file is written to a temporary file in the same directory, then moved into place
+    with ``os.replace``, so a reader never sees a half-written figure.
+    """
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    written = []
+    for fmt in ("png", "svg"):
+        target = directory / f"{stem}.{fmt}"
+        handle, temporary = tempfile.mkstemp(dir=directory, prefix=f".{stem}.", suffix=f".{fmt}")
+        try:
+            with os.fdopen(handle, "wb") as stream:
+                figure.savefig(stream, format=fmt, dpi=120)
+            os.replace(temporary, target)
+        except BaseException:
+            os.unlink(temporary)
+            raise
+        written.append(target)
+    return written
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def step_figure(panels: list[tuple[object, str, str, str]], horizons: dict[str, Horizons],
+                window: str = "short"):
+    """Return a 2×3 figure of open-loop step responses.
+
+    Parameters
+    ----------
+    panels : list of (model, input, output, family)
+        Six channels; ``family`` picks the horizons ("longitudinal" or "lateral").
+    horizons : dict
+        Family -> :class:`~analysis.responses.Horizons`.
+    window : {"short", "long"}
+    """
+    plt = _pyplot()
+    figure, axes = plt.subplots(2, 3, figsize=(13, 7))
+    figure.subplots_adjust(left=0.07, right=0.98, bottom=0.08, top=0.9, wspace=0.3, hspace=0.4)
+    for axis, (model, input_name, output_name, family) in zip(axes.flat, panels):
+        horizon = getattr(horizons[family], window)
+        amount, label = STEP[model.units[input_name]]
+        response = step_response(model, input_name, horizon, amplitude=amount)
+        unit, factor = DISPLAY[model.units[output_name]]
+        axis.plot(response.time, factor * response.outputs[output_name], lw=1.4)
+        axis.axhline(0.0, color="0.6", lw=0.6)
+        axis.set_title(f"{symbol(output_name)} after a {label} {symbol(input_name)} step")
+        axis.set_xlabel("time (s)")
+        axis.set_ylabel(f"{symbol(output_name)} ({unit})")
+        axis.set_xlim(0.0, horizon)
+        axis.grid(alpha=0.3)
+    for axis in list(axes.flat)[len(panels):]:
+        axis.set_visible(False)
+    which = "short window (fast modes)" if window == "short" else "long window (slow modes)"
+    figure.suptitle(f"Open-loop step responses from trim, {which}")
+    return figure
+
+
+def pole_zero_figure(groups: dict[str, list[FactoredTransferFunction]]):
+    """Return a pole-zero map: one panel per family, poles ×, each channel's zeros ○."""
+    plt = _pyplot()
+    figure, axes = plt.subplots(1, len(groups), figsize=(6 * len(groups), 5), squeeze=False)
+    figure.subplots_adjust(left=0.08, right=0.98, bottom=0.12, top=0.9, wspace=0.25)
+    for axis, (family, tfs) in zip(axes.flat, groups.items()):
+        poles = np.array(tfs[0].all_poles) if tfs else np.zeros(0)
+        axis.plot(poles.real, poles.imag, "kx", ms=9, mew=2, label="poles")
+        for tf in tfs:
+            zeros = tf.zero_roots()
+            axis.plot(zeros.real, zeros.imag, "o", mfc="none",
+                      label=f"zeros of {symbol(tf.output)}/{symbol(tf.input)}")
+        axis.axhline(0.0, color="0.6", lw=0.6)
+        axis.axvline(0.0, color="0.6", lw=0.6)
+        axis.set_xlabel("real part (1/s)")
+        axis.set_ylabel("imaginary part (rad/s)")
+        axis.set_title(f"{family}: poles and transmission zeros")
+        axis.set_xscale("symlog", linthresh=0.01)
+        axis.legend(fontsize=8)
+        axis.grid(alpha=0.3)
+    return figure
+
+
+def bode_figure(tfs: list[FactoredTransferFunction]):
+    """Return Bode plots (magnitude in dB of display units, phase in degrees) of ``tfs``."""
+    plt = _pyplot()
+    columns = 3
+    rows = 2 * math.ceil(len(tfs) / columns)
+    figure, axes = plt.subplots(rows, columns, figsize=(13, 2.6 * rows))
+    figure.subplots_adjust(left=0.07, right=0.98, bottom=0.06, top=0.93, wspace=0.35, hspace=0.45)
+    axes = np.atleast_2d(axes)
+    for k, tf in enumerate(tfs):
+        row, column = 2 * (k // columns), k % columns
+        poles = np.abs(np.array(tf.all_poles))
+        poles = poles[poles > 0]
+        omega = np.logspace(np.log10(poles.min() / 10), np.log10(poles.max() * 10), 600)
+        out_unit, out_factor = DISPLAY[tf.output_unit]
+        in_unit, in_factor = DISPLAY[tf.input_unit]
+        response = tf.frequency_response(omega) * out_factor / in_factor
+        magnitude, phase = axes[row, column], axes[row + 1, column]
+        magnitude.semilogx(omega, 20 * np.log10(np.abs(response)))
+        phase.semilogx(omega, np.degrees(np.unwrap(np.angle(response))))
+        name = f"{symbol(tf.output)}/{symbol(tf.input)}"
+        magnitude.set_title(name)
+        magnitude.set_ylabel(f"|{name}| (dB re 1 {out_unit}/{in_unit})")
+        phase.set_ylabel("phase (deg)")
+        phase.set_xlabel("frequency (rad/s)")
+        for axis in (magnitude, phase):
+            axis.grid(alpha=0.3)
+    for k in range(len(tfs), rows // 2 * columns):
+        axes[2 * (k // columns), k % columns].set_visible(False)
+        axes[2 * (k // columns) + 1, k % columns].set_visible(False)
+    figure.suptitle("Bode plots of the open-loop transfer functions")
+    return figure

@@ -1,0 +1,92 @@
+"""The analyze, modes and tf commands: output formats, missing sets, user mistakes."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from analysis.cli import main
+
+MODE_KEYS = {"name", "eigenvalues", "natural_frequency", "damping_ratio", "time_constant",
+             "stable"}
+
+
+def _run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "analysis.cli", *args], capture_output=True,
+                          text=True)
+
+
+def test_modes_json_format_of_issue_4():
+    result = _run("modes", "f104a", "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert set(data) == {"longitudinal", "lateral"}
+    assert [m["name"] for m in data["longitudinal"]] == ["short period", "phugoid"]
+    assert [m["name"] for m in data["lateral"]] == ["roll", "dutch roll", "spiral"]
+    for mode in data["longitudinal"] + data["lateral"]:
+        assert set(mode) == MODE_KEYS
+        assert all(len(pair) == 2 for pair in mode["eigenvalues"])
+    stable = {m["name"]: m["stable"] for m in data["lateral"]}
+    assert stable == {"roll": True, "dutch roll": False, "spiral": False}
+    roll = data["lateral"][0]
+    assert roll["time_constant"] == pytest.approx(1 / 1.86, rel=0.005)  # CR-2144 1/T_R
+
+
+def test_lateral_only_condition_omits_longitudinal_and_says_why():
+    result = _run("modes", "f104a", "--condition", "M0.8", "--json")
+    assert result.returncode == 0
+    assert set(json.loads(result.stdout)) == {"lateral"}
+    assert "longitudinal" in result.stderr and "M0.8" in result.stderr
+
+
+def test_modes_path_loads_neither_control_nor_scipy_nor_matplotlib():
+    code = ("import sys, io, contextlib\n"
+            "from analysis.cli import main\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    main(['modes', 'f104a', '--json'])\n"
+            "print(sorted(m for m in ('control', 'scipy', 'matplotlib', 'sympy') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"
+
+
+def test_tf_json_passes_its_checks(capsys):
+    assert main(["tf", "f104a", "--input", "delta_a", "--output", "psi", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [c["passed"] for c in data["checks"]] == [True, True, True]
+    assert data["denominator"][0] == {"kind": "s"}  # ψ integrates r: pole at the origin
+    assert data["gain"] == pytest.approx(0.266 / 0.99919, rel=1e-3)  # N'δa / cos θ0
+
+
+def test_user_mistakes_exit_2_with_one_line():
+    result = _run("tf", "f104a", "--input", "delta_x", "--output", "phi")
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and "delta_x" in result.stderr
+    result = _run("modes", "f104a", "--condition", "FC9")
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+
+
+def test_analyze_without_figures_writes_report_and_summary(tmp_path, capsys):
+    assert main(["analyze", "--out", str(tmp_path), "--no-figures"]) == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["aircraft"].startswith("F-104A") and summary["condition"] == "FC1"
+    assert summary["all_checks_pass"] is True
+    report = (tmp_path / "report.md").read_text()
+    assert "Dutch roll" in report and "divergent" in report
+    assert "0.303" in report and "transcription slip" in report  # published [C] and note
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report.md", "summary.json"]
+
+
+@pytest.mark.slow
+def test_analyze_default_job_writes_figures(tmp_path):
+    # The README's main job: `smallpert analyze` with no aircraft, figures included.
+    result = _run("analyze", "--out", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    names = {p.name for p in tmp_path.iterdir()}
+    for stem in ("figure1_steps_short", "figure1_steps_long", "pole_zero_map", "bode"):
+        assert {f"{stem}.png", f"{stem}.svg"} <= names
+    assert not [n for n in names if n.startswith(".")]  # no temporary files left behind
