@@ -15,6 +15,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "data",
     "trim", "linearize", "validity",
     "analyze", "modes", "tf",
+    "control",
 )
 
 

@@ -4,17 +4,21 @@ Method (deterministic, no random starts):
 
 1. Loops are closed one at a time in the channel's design order, inner loops first; each
    PID loop is designed with the loops before it closed and the loops after it absent.
-2. A PID loop's gains (kp, ki, kd; PI loops kp, ki) minimise the ITSE criterion
-   J = ∫ t·e(t)² dt of the error after a unit step command, computed exactly from two
-   Lyapunov equations (Åström & Hägglund, *PID Controllers*, §4; for a stable closed loop
-   ẋ = A·x + B·r, e = C·x + D·r with zero steady-state error, e(t) = −C·e^{At}·x_ss and
-   J = x_ssᵀ·P₂·x_ss with AᵀP₁ + P₁A = −CᵀC, AᵀP₂ + P₂A = −P₁),
-   subject to gain margin ≥ 6 dB (and ≤ −6 dB downward, for open-loop unstable loops),
-   phase margin ≥ 45° and all closed-loop poles left of −0.002 1/s, as quadratic
-   penalties. Nelder–Mead in log-gain space, started from the best of a fixed grid of
-   classical PID starts (crossover ω_c, |kp| = 1/|G(jω_c)|, |ki| = |kp|·ω_c/4,
-   |kd| = |kp|/(2ω_c), all sign patterns). Loop states that nothing feeds back (ψ while
-   only the inner loops exist) are left out of that loop's design model.
+2. A PID loop's gains (kp, ki, kd; PI loops kp, ki) minimise the ISTSE criterion
+   J = ∫ t²·e(t)² dt (Zhuang & Atherton, "Automatic tuning of optimum PID controllers",
+   IEE Proc. D 140(3), 1993) summed over two responses: the error after a 1° (1 ft/s) step
+   command and the output after a 1° (100 lbf) step disturbance at the loop's plant input.
+   The t² weight and the disturbance term punish slow tails, which matter here because the
+   spiral and integrator poles sit near the origin (the command term alone is blind to a
+   slow pole that it hardly excites). J is exact, from three Lyapunov equations (see
+   :func:`time_weighted_ise`).
+   Constraints, as quadratic penalties: gain margin ≥ 6 dB (and ≤ −6 dB downward, for
+   open-loop unstable loops) and phase margin ≥ 45° at this loop's break point and at every
+   inner loop's (with this loop closed); all closed-loop poles left of −0.002 1/s.
+   Nelder–Mead on gains scaled by its start, the best of a fixed grid of classical PID
+   starts (crossover ω_c, |kp| = 1/|G(jω_c)|, |ki| = |kp|·ω_c/4, |kd| = |kp|/(2ω_c), every
+   sign pattern), at most 400 iterations. States that no loop feeds back (ψ while only
+   the inner loops exist) are left out of that loop's design model.
 3. A washout yaw damper's gain is the smallest that puts the Dutch-roll pair at damping
    ratio 0.3 (dominant-pole placement on ζ), found by bisection; washout time 1 s.
 
@@ -25,19 +29,19 @@ step is pure numpy on the assembled matrices.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
 import itertools
 import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import control as ct
 import numpy as np
 import scipy.linalg
 import scipy.optimize
+import scipy.signal
 from numpy.typing import NDArray
 
-from analysis.channels import ACTUATOR_LAGS, Channel
-from analysis.loop_metrics import loop_margins
+from analysis.channels import ACTUATOR_LAGS, DEG, Channel
 from analysis.loops import Feedback, Gains, build_loop, drop_free_integrators, select_states
 
 GAIN_MARGIN_DB = 6.0
@@ -47,6 +51,11 @@ DUTCH_ROLL_DAMPING = 0.3
 WASHOUT_TIME = 1.0  # s
 DERIVATIVE_FILTER = 0.05  # s, the derivative filter time constant tf
 MAX_ITERATIONS = 400
+#: Step sizes of the design criterion (plant units), the same as the report's steps.
+DESIGN_STEPS: Mapping[str, float] = {
+    "theta": DEG, "phi": DEG, "psi": DEG, "u": 1.0,
+    "delta_e": DEG, "delta_a": DEG, "delta_r": DEG, "delta_T": 100.0,
+}
 PENALTY = 1e4  # weight of a squared relative margin shortfall
 
 
@@ -108,6 +117,51 @@ def time_weighted_ise(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray
     return float(math.factorial(power) * (x_ss @ p @ x_ss))
 
 
+SWEEP = np.logspace(-4.0, 3.0, 700)  # rad/s, for the margin constraints inside the optimizer
+
+
+def sweep_margins(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64],
+                  d: NDArray[np.float64]) -> tuple[float, float, float]:
+    """Return (upward GM dB, downward GM dB, PM deg) of L = C(sI − A)⁻¹B + D on a log grid.
+
+    A fast estimate for the optimizer's constraints (crossings interpolated linearly in
+    log ω); the reported margins come from :func:`analysis.loop_metrics.loop_margins`.
+
+    Examples
+    --------
+    >>> import numpy as np   # L = 4/(s+1)^3 (defective A): GM 6.02 dB, PM 27.1 deg
+    >>> a = np.array([[-1.0, 1, 0], [0, -1, 1], [0, 0, -1]])
+    >>> gm, lower, pm = sweep_margins(a, np.array([[0], [0], [4.0]]), np.array([[1.0, 0, 0]]),
+    ...                               np.zeros((1, 1)))
+    >>> round(gm, 1), lower, round(pm, 0)
+    (6.0, -inf, 27.0)
+    """
+    # polynomial form (scipy's ss2tf: characteristic polynomials of A and A − B·C), cheap
+    # to evaluate on the whole grid at once
+    num, den = scipy.signal.ss2tf(a, b, c, d)
+
+    def loop_at(w: NDArray[np.float64]) -> NDArray[np.complex128]:
+        return np.polyval(num[0], 1j * w) / np.polyval(den, 1j * w)
+
+    l = loop_at(SWEEP)
+    log_w = np.log(SWEEP)
+    upper, lower, pm = np.inf, -np.inf, np.inf
+    im = l.imag
+    for i in np.flatnonzero(np.sign(im[:-1]) != np.sign(im[1:])):
+        f = im[i] / (im[i] - im[i + 1])
+        re = l[i].real + f * (l[i + 1].real - l[i].real)
+        if re < 0.0:
+            gm_db = -20.0 * np.log10(-re)
+            upper, lower = (min(upper, gm_db), lower) if gm_db > 0 else (upper, max(lower, gm_db))
+    mag = np.log(np.abs(l))
+    for i in np.flatnonzero(np.sign(mag[:-1]) != np.sign(mag[1:])):
+        f = mag[i] / (mag[i] - mag[i + 1])
+        w = np.exp(log_w[i] + f * (log_w[i + 1] - log_w[i]))
+        lw = complex(np.squeeze(loop_at(np.array([w]))))
+        pm = min(pm, abs(180.0 - abs(np.degrees(np.angle(lw)))))
+    return float(upper), float(lower), float(pm)
+
+
 def _partial_gains(channel: Channel, index: int, designed: Mapping[str, Gains],
                    names: tuple[str, ...], g: NDArray[np.float64]) -> dict[str, Gains]:
     f = channel.feedbacks[index]
@@ -120,37 +174,47 @@ def _partial_gains(channel: Channel, index: int, designed: Mapping[str, Gains],
 
 def _loop_models(plant: ct.StateSpace, channel: Channel, index: int,
                  designed: Mapping[str, Gains], names: tuple[str, ...]
-                 ) -> tuple[AffineSystem, AffineSystem]:
+                 ) -> tuple[AffineSystem, list[AffineSystem]]:
+    """Affine closed loop and affine opened loops at every break point closed so far.
+
+    The designed loop's own break point comes first.
+    """
     feedbacks = channel.feedbacks[:index + 1]
-    name = channel.feedbacks[index].name
     plant = drop_free_integrators(plant, [f.measured for f in feedbacks])
     origin = np.ones(len(names))
 
-    def closed(g: NDArray[np.float64]) -> ct.StateSpace:
-        return build_loop(plant, feedbacks, _partial_gains(channel, index, designed, names, g),
-                          ACTUATOR_LAGS)
+    def builder(break_at: str | None) -> Callable[[NDArray[np.float64]], ct.StateSpace]:
+        def build(g: NDArray[np.float64]) -> ct.StateSpace:
+            gains = _partial_gains(channel, index, designed, names, g)
+            return build_loop(plant, feedbacks, gains, ACTUATOR_LAGS, break_at=break_at)
+        return build
 
-    def opened(g: NDArray[np.float64]) -> ct.StateSpace:
-        return build_loop(plant, feedbacks, _partial_gains(channel, index, designed, names, g),
-                          ACTUATOR_LAGS, break_at=name)
-
-    return affine_system(closed, origin), affine_system(opened, origin)
+    breaks = [feedbacks[-1].name] + [f.name for f in feedbacks[:-1]]
+    return (affine_system(builder(None), origin),
+            [affine_system(builder(name), origin) for name in breaks])
 
 
-def _penalised_cost(g: NDArray[np.float64], closed: AffineSystem, opened: AffineSystem,
-                    f: Feedback) -> float:
+def _penalised_cost(g: NDArray[np.float64], closed: AffineSystem,
+                    opened: Sequence[AffineSystem], f: Feedback, disturbance: str) -> float:
     a, b, c, d = closed.at(g)
     abscissa = float(np.max(np.linalg.eigvals(a).real))
     if abscissa >= STABILITY_ABSCISSA:
         return 1e3 + 1e3 * (abscissa - STABILITY_ABSCISSA)
     r = closed.inputs.index(f"{f.measured}_ref")
     e = closed.outputs.index(f"{f.measured}_error")
-    cost = np.log(time_weighted_ise(a, b[:, [r]], c[[e], :], d[[e], [r]]))
-    oa, ob, oc, od = opened.at(g)
-    m = loop_margins(ct.ss(oa, ob, -oc, -od))
-    cost += PENALTY * (max(0.0, GAIN_MARGIN_DB - m.gain_margin_db) / GAIN_MARGIN_DB) ** 2
-    cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + m.lower_gain_margin_db) / GAIN_MARGIN_DB) ** 2
-    cost += PENALTY * (max(0.0, PHASE_MARGIN_DEG - m.phase_margin_deg) / PHASE_MARGIN_DEG) ** 2
+    j = closed.inputs.index(f"d_{disturbance}")
+    # both responses in the units of the measured output, for the design step sizes
+    ratio = DESIGN_STEPS[disturbance] / DESIGN_STEPS[f.measured]
+    cost = np.log(time_weighted_ise(a, b[:, [r]], c[[e], :], d[[e], [r]])
+                  + ratio**2 * time_weighted_ise(a, b[:, [j]], c[[e], :], d[[e], [j]]))
+    for loop in opened:
+        oa, ob, oc, od = loop.at(g)
+        # L = −G at the break point; aim slightly above the requirements so that the
+        # reported margins (exact crossings) meet them
+        upper, lower, pm = sweep_margins(oa, ob, -oc, -od)
+        cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + 0.1 - upper) / GAIN_MARGIN_DB) ** 2
+        cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + 0.1 + lower) / GAIN_MARGIN_DB) ** 2
+        cost += PENALTY * (max(0.0, PHASE_MARGIN_DEG + 0.5 - pm) / PHASE_MARGIN_DEG) ** 2
     return float(cost)
 
 
@@ -176,7 +240,7 @@ def _grid_starts(opened: AffineSystem, names: tuple[str, ...]) -> list[NDArray[n
 
 def design_pid(plant: ct.StateSpace, channel: Channel, index: int,
                designed: Mapping[str, Gains]) -> Gains:
-    """Return the ITSE-optimal PID (or PI) gains of feedback ``index`` of ``channel``.
+    """Return the ISTSE-optimal PID (or PI) gains of feedback ``index`` of ``channel``.
 
     ``kd`` is designed when the loop is an attitude loop driving a surface; loops that drive
     thrust or an inner loop's command are PI. Nelder–Mead works on gains scaled by the best
@@ -186,12 +250,13 @@ def design_pid(plant: ct.StateSpace, channel: Channel, index: int,
     with_derivative = f.drives in ("delta_e", "delta_a", "delta_r")
     names = ("kp", "ki", "kd") if with_derivative else ("kp", "ki")
     closed, opened = _loop_models(plant, channel, index, designed, names)
-    start = min(_grid_starts(opened, names),
-                key=lambda g: _penalised_cost(g, closed, opened, f))
+    disturbance = f.drives if f.drives in plant.input_labels else channel.disturbance
+    start = min(_grid_starts(opened[0], names),
+                key=lambda g: _penalised_cost(g, closed, opened, f, disturbance))
     scale = np.abs(start)
 
     def cost(z: NDArray[np.float64]) -> float:
-        return _penalised_cost(z * scale, closed, opened, f)
+        return _penalised_cost(z * scale, closed, opened, f, disturbance)
 
     z0 = np.sign(start)
     simplex = np.vstack([z0] + [z0 + 0.5 * e for e in np.eye(len(names))])

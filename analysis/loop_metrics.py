@@ -128,7 +128,7 @@ def dc_gain(system: ct.StateSpace, input: str, output: str) -> float:
 
 
 def simulated_final_value(system: ct.StateSpace, input: str, output: str,
-                          horizon: float, samples: int = 20001) -> float:
+                          horizon: float, samples: int = 2001) -> float:
     """Return the last sample of ``output`` after a unit step in ``input`` held for ``horizon``.
 
     Examples
@@ -154,3 +154,69 @@ def closed_loop_poles(system: ct.StateSpace) -> NDArray[np.complex128]:
     """
     poles = np.linalg.eigvals(system.A).astype(complex)
     return poles[np.lexsort((poles.imag, poles.real))]
+
+
+@dataclass(frozen=True)
+class LoopEvaluation:
+    """Every figure of merit of one closed loop for one command and one disturbance.
+
+    Steady-state errors are in plant units for the given step sizes: the command error is
+    ``step − y(∞)`` after a command step, the disturbance error is ``y(∞)`` after a step at
+    the plant input with no command; ``*_fvt`` from the DC gain (final-value theorem),
+    ``*_simulated`` from the last sample of a ``forced_response`` over ``horizon``.
+    """
+
+    poles: NDArray[np.complex128]
+    stable: bool
+    margins: dict[str, Margins]
+    step: StepMetrics
+    steady_state_error_command_fvt: float
+    steady_state_error_command_simulated: float
+    steady_state_error_disturbance_fvt: float
+    steady_state_error_disturbance_simulated: float
+
+
+def evaluate_loop(closed_loop: ct.StateSpace, opened: dict[str, ct.StateSpace], *,
+                  command: str, output: str, disturbance: str, command_step: float,
+                  disturbance_step: float, horizon: float) -> LoopEvaluation:
+    """Return poles, loop-at-a-time margins, step timing and steady-state errors.
+
+    Parameters
+    ----------
+    closed_loop : StateSpace
+        Closed loop with named inputs ``command`` and ``disturbance`` and output ``output``.
+    opened : dict
+        Break point name -> G with L = −G (see :func:`analysis.loops.build_loop`).
+    command, output, disturbance : str
+        Signal names.
+    command_step, disturbance_step : float
+        Step sizes in plant units.
+    horizon : float
+        Simulation time, s.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from analysis.loops import Feedback, Gains, build_loop
+    >>> g = ct.ss([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
+    ...           outputs=["theta"], name="plant")
+    >>> fb = [Feedback("pitch", "theta", "delta_e", 1.0)]
+    >>> gains, lags = {"pitch": Gains(kp=1.0, ki=1.0)}, {"delta_e": 0.05}
+    >>> ev = evaluate_loop(build_loop(g, fb, gains, lags),
+    ...                    {"pitch": build_loop(g, fb, gains, lags, break_at="pitch")},
+    ...                    command="theta_ref", output="theta", disturbance="d_delta_e",
+    ...                    command_step=1.0, disturbance_step=1.0, horizon=30.0)
+    >>> ev.stable, abs(ev.steady_state_error_command_fvt) < 1e-12
+    (True, True)
+    """
+    poles = closed_loop_poles(closed_loop)
+    stable = bool(np.all(poles.real < 0.0))
+    margins = {name: loop_margins(-g) for name, g in opened.items()}
+    step = step_metrics(closed_loop, command, output, horizon)
+    return LoopEvaluation(
+        poles, stable, margins, step,
+        command_step * (1.0 - dc_gain(closed_loop, command, output)),
+        command_step * (1.0 - simulated_final_value(closed_loop, command, output, horizon)),
+        disturbance_step * dc_gain(closed_loop, disturbance, output),
+        disturbance_step * simulated_final_value(closed_loop, disturbance, output, horizon),
+    )

@@ -185,3 +185,37 @@ def build_lqr_loop(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float
                                name=f"open_{break_at}")
     return ct.interconnect(blocks, inplist=inputs, outlist=outputs, inputs=inputs,
                            outputs=outputs, check_unused=False, name="lqr_closed_loop")
+
+
+@dataclass(frozen=True)
+class LqrLoop:
+    """One excitation of an LQR set, reported like a single loop."""
+
+    name: str
+    lqr_set: str
+    tracked: str
+    disturbance: str
+    command_step: float
+    disturbance_step: float
+    horizon: float
+    compare_with: str
+
+
+LQR_LOOPS: tuple[LqrLoop, ...] = (
+    LqrLoop("lqr_pitch", "lqr_longitudinal", "theta", "delta_e", 1.0 * DEG, 1.0 * DEG, 60.0,
+            "pitch_hold"),
+    LqrLoop("lqr_speed", "lqr_longitudinal", "u", "delta_T", 1.0, 100.0, 60.0, "speed_hold"),
+    LqrLoop("lqr_heading", "lqr_lateral", "psi", "delta_a", 1.0 * DEG, 1.0 * DEG, 60.0,
+            "heading_hold"),
+)
+
+
+def get_lqr_set(name: str) -> LqrSet:
+    """Return the LQR set called ``name``.
+
+    Examples
+    --------
+    >>> get_lqr_set("lqr_lateral").tracked
+    ('psi', 'beta')
+    """
+    return next(s for s in LQR_SETS if s.name == name)

@@ -1,0 +1,409 @@
+"""The closed-loop report: the seed's Figures 2–4 redone, a table per loop, Markdown + JSON.
+
+Figure 2: response to a step command; Figure 3: response to a step disturbance at the
+plant input with no command; Figure 4: the error ``ref − y`` in both cases. Angles are
+shown in degrees and speed in ft/s (display conversion only; the computation is in rad).
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import os
+import tempfile
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import control as ct
+import numpy as np
+
+from analysis.channels import ACTUATOR_LAGS, CHANNELS, DEG, get_channel
+from analysis.design import (DUTCH_ROLL_DAMPING, GAIN_MARGIN_DB, PHASE_MARGIN_DEG,
+                             design_channel)
+from analysis.loop_metrics import LoopEvaluation, evaluate_loop
+from analysis.loops import Gains, build_loop, select_states
+from analysis.lqr import LQR_LOOPS, LQR_SETS, build_lqr_loop, design_lqr, get_lqr_set
+
+LOOP_NAMES: tuple[str, ...] = tuple(c.name for c in CHANNELS) + tuple(l.name for l in LQR_LOOPS)
+SPIRAL_REGION = 0.1  # rad/s: poles this close to the origin are the spiral's neighbourhood
+DISPLAY = {"theta": ("deg", 1.0 / DEG), "phi": ("deg", 1.0 / DEG), "psi": ("deg", 1.0 / DEG),
+           "beta": ("deg", 1.0 / DEG), "u": ("ft/s", 1.0), "delta_T": ("lbf", 1.0),
+           "delta_e": ("deg", 1.0 / DEG), "delta_a": ("deg", 1.0 / DEG),
+           "delta_r": ("deg", 1.0 / DEG)}
+
+
+@dataclass
+class DesignedLoop:
+    """A designed closed loop, ready to evaluate and plot."""
+
+    name: str
+    title: str
+    family: str
+    model: str
+    closed: ct.StateSpace
+    opened: dict[str, ct.StateSpace]
+    output: str
+    disturbance: str
+    command_step: float
+    disturbance_step: float
+    horizon: float
+    gains: dict[str, Any]
+    compare_with: str = ""
+    design: Any = field(default=None, repr=False)
+    evaluation: LoopEvaluation | None = field(default=None, repr=False)
+
+    @property
+    def command(self) -> str:
+        """Name of the command input."""
+        return f"{self.output}_ref"
+
+
+def design_loops(models: Mapping[str, ct.StateSpace],
+                 names: Sequence[str] | None = None) -> list[DesignedLoop]:
+    """Design, build and evaluate the named loops (default: all) on the given plants.
+
+    ``models`` maps ``"longitudinal"`` and ``"lateral"`` (extended) to StateSpace plants;
+    a missing family makes its loops unavailable (KeyError). Channels that share the same
+    feedback structure are designed once.
+    """
+    names = list(LOOP_NAMES if names is None else names)
+    loops, cache = [], {}
+    for name in names:
+        if name in {l.name for l in LQR_LOOPS}:
+            loops.append(_lqr_loop(models, next(l for l in LQR_LOOPS if l.name == name), cache))
+            continue
+        channel = get_channel(name)
+        key = (channel.model, channel.states, channel.feedbacks)
+        if key not in cache:
+            cache[key] = design_channel(models[channel.model], channel)
+        gains = cache[key]
+        plant = select_states(models[channel.model], channel.states)
+        loop = DesignedLoop(
+            channel.name, channel.title, channel.family, channel.model,
+            build_loop(plant, channel.feedbacks, gains, ACTUATOR_LAGS),
+            {f.name: build_loop(plant, channel.feedbacks, gains, ACTUATOR_LAGS, break_at=f.name)
+             for f in channel.feedbacks},
+            channel.command, f"d_{channel.disturbance}", channel.command_step,
+            channel.disturbance_step, channel.horizon,
+            {k: _gains_dict(g, channel.feedback(k).law) for k, g in gains.items()},
+            design=gains)
+        loops.append(loop)
+    for loop in loops:
+        loop.evaluation = evaluate_loop(
+            loop.closed, loop.opened, command=loop.command, output=loop.output,
+            disturbance=loop.disturbance, command_step=loop.command_step,
+            disturbance_step=loop.disturbance_step, horizon=loop.horizon)
+    return loops
+
+
+def _gains_dict(g: Gains, law: str) -> dict[str, float]:
+    if law == "washout":
+        return {"kp": g.kp, "tw": g.tw}
+    return {"kp": g.kp, "ki": g.ki, "kd": g.kd, "tf": g.tf}
+
+
+def _lqr_loop(models: Mapping[str, ct.StateSpace], spec: Any, cache: dict) -> DesignedLoop:
+    lqr_set = get_lqr_set(spec.lqr_set)
+    plant = models[lqr_set.model]
+    if spec.lqr_set not in cache:
+        cache[spec.lqr_set] = design_lqr(plant, lqr_set)
+    k = cache[spec.lqr_set]
+    return DesignedLoop(
+        spec.name, f"{lqr_set.title}: {spec.tracked} step", "lqr", lqr_set.model,
+        build_lqr_loop(plant, lqr_set, k),
+        {u: build_lqr_loop(plant, lqr_set, k, break_at=u) for u in lqr_set.inputs},
+        spec.tracked, f"d_{spec.disturbance}", spec.command_step, spec.disturbance_step,
+        spec.horizon, {"K": k.tolist(), "inputs": list(lqr_set.inputs),
+                       "states": list(_lqr_state_names(lqr_set))},
+        spec.compare_with)
+
+
+def _lqr_state_names(lqr_set: Any) -> list[str]:
+    return (list(lqr_set.states) + [f"{u}_act" for u in lqr_set.inputs]
+            + [f"{y}_integral" for y in lqr_set.tracked])
+
+
+def _finite(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def loop_record(loop: DesignedLoop) -> dict[str, Any]:
+    """Return the JSON record of one evaluated loop (plant units; ``null`` = no crossing)."""
+    ev = loop.evaluation
+    margins = ev.margins.values()
+    gm = min(m.gain_margin_db for m in margins)
+    lower = max(m.lower_gain_margin_db for m in margins)
+    pm = min(m.phase_margin_deg for m in margins)
+    meets = (gm >= GAIN_MARGIN_DB - 0.01 and lower <= -GAIN_MARGIN_DB + 0.01
+             and pm >= PHASE_MARGIN_DEG - 0.1)
+    return {
+        "title": loop.title, "family": loop.family, "model": loop.model,
+        "command": loop.command, "output": loop.output, "disturbance": loop.disturbance,
+        "command_step": loop.command_step, "disturbance_step": loop.disturbance_step,
+        "output_unit": "ft/s" if loop.output == "u" else "rad",
+        "disturbance_unit": "lbf" if loop.disturbance == "d_delta_T" else "rad",
+        "gains": loop.gains,
+        "closed_loop_poles": [[float(p.real), float(p.imag)] for p in ev.poles],
+        "closed_loop_stable": ev.stable,
+        "gain_margin_db": _finite(gm), "lower_gain_margin_db": _finite(lower),
+        "phase_margin_deg": _finite(pm),
+        "delay_margin_s": _finite(min(m.delay_margin_s for m in margins)),
+        "margins_per_loop": {k: {f: _finite(getattr(m, f)) for f in m.__dataclass_fields__}
+                             for k, m in ev.margins.items()},
+        "meets_margin_requirements": bool(meets),
+        "rise_time_s": _finite(ev.step.rise_time_s),
+        "settling_time_s": _finite(ev.step.settling_time_s),
+        "overshoot_percent": _finite(ev.step.overshoot_percent),
+        "steady_state_error_command": ev.steady_state_error_command_fvt,
+        "steady_state_error_command_simulated": ev.steady_state_error_command_simulated,
+        "steady_state_error_disturbance": ev.steady_state_error_disturbance_fvt,
+        "steady_state_error_disturbance_simulated": ev.steady_state_error_disturbance_simulated,
+        "compare_with": loop.compare_with or None,
+    }
+
+
+def lateral_stabilization(plant: ct.StateSpace, gains: Mapping[str, Gains]
+                          ) -> list[dict[str, Any]]:
+    """Say which lateral loop stabilises the bare Dutch roll and spiral, loop by loop.
+
+    The roll-attitude hold with yaw damper is closed in every subset of its loops; the
+    Dutch-roll pole is the closed-loop pole nearest the bare one, and the spiral counts as
+    stabilised when every pole within 0.1 rad/s of the origin is in the left half plane.
+    """
+    channel = get_channel("roll_hold")
+    reduced = select_states(plant, channel.states)
+    bare = np.linalg.eigvals(reduced.A)
+    dutch_roll = bare[np.argmax(bare.imag)]
+    configurations = [("bare airframe", ())] + [(f"{f.name} only", (f,))
+                                                for f in channel.feedbacks]
+    configurations.append(("yaw_damper + roll", channel.feedbacks))
+    rows = []
+    for label, feedbacks in configurations:
+        if feedbacks:
+            poles = np.linalg.eigvals(build_loop(reduced, feedbacks, gains, ACTUATOR_LAGS).A)
+        else:
+            poles = bare
+        dr = poles[np.argmin(np.abs(poles - dutch_roll))]
+        slow = poles[np.abs(poles) < SPIRAL_REGION]
+        rows.append({"loops": label, "dutch_roll_pole": [float(dr.real), float(abs(dr.imag))],
+                     "dutch_roll_damping": float(-dr.real / abs(dr)),
+                     "dutch_roll_stable": bool(dr.real < 0.0),
+                     "slow_poles": [[float(p.real), float(p.imag)] for p in slow],
+                     "spiral_stable": bool(np.all(slow.real < 0.0)),
+                     "all_stable": bool(np.all(poles.real < 0.0))})
+    return rows
+
+
+def stabilization_statement(rows: Sequence[Mapping[str, Any]]) -> str:
+    """One paragraph naming the loop that stabilises each divergent bare-airframe mode."""
+    bare, *subsets = rows
+    single = [r for r in subsets if r["loops"].endswith(" only")]
+    parts = [f"Bare airframe: Dutch roll ζ = {bare['dutch_roll_damping']:.4f} "
+             f"({'stable' if bare['dutch_roll_stable'] else 'divergent'}), spiral "
+             f"{'stable' if bare['spiral_stable'] else 'divergent'}."]
+    for r in single:
+        name = r["loops"].removesuffix(" only")
+        parts.append(f"With `{name}` alone: Dutch roll ζ = {r['dutch_roll_damping']:.3f} "
+                     f"({'stabilised' if r['dutch_roll_stable'] else 'still divergent'}), "
+                     f"spiral {'stabilised' if r['spiral_stable'] else 'still divergent'}.")
+    dr = [r["loops"].removesuffix(" only") for r in single if r["dutch_roll_stable"]]
+    sp = [r["loops"].removesuffix(" only") for r in single if r["spiral_stable"]]
+    parts.append(f"So the Dutch roll is stabilised by {', '.join(f'`{n}`' for n in dr) or 'no single loop'}"
+                 f" (the yaw damper is designed to place it at ζ = {DUTCH_ROLL_DAMPING}), and the"
+                 f" spiral by {', '.join(f'`{n}`' for n in sp) or 'no single loop'}; together"
+                 f" ({rows[-1]['loops']}) all poles are "
+                 f"{'in the left half plane' if rows[-1]['all_stable'] else 'NOT all stable'}.")
+    return " ".join(parts)
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same directory."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def _responses(loop: DesignedLoop) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    t = np.linspace(0.0, loop.horizon, 2001)
+    out = {}
+    for key, inp, size, sig in (("command", loop.command, loop.command_step, loop.output),
+                                ("disturbance", loop.disturbance, loop.disturbance_step,
+                                 loop.output),
+                                ("command_error", loop.command, loop.command_step,
+                                 f"{loop.output}_error"),
+                                ("disturbance_error", loop.disturbance, loop.disturbance_step,
+                                 f"{loop.output}_error")):
+        r = ct.forced_response(loop.closed[sig, inp], timepts=t, inputs=size * np.ones_like(t))
+        out[key] = (t, np.squeeze(r.outputs))
+    return out
+
+
+def write_figures(loops: Sequence[DesignedLoop], out_dir: Path) -> list[str]:
+    """Write Figures 2–4 as PNG files (atomically) and return their file names."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    responses = [_responses(loop) for loop in loops]
+    cols = 4
+    rows = max(1, math.ceil(len(loops) / cols))
+    specs = (("figure2_command.png", "Figure 2. Closed loop: response to a step command",
+              (("command", "C0", "command"),)),
+             ("figure3_disturbance.png",
+              "Figure 3. Closed loop: step disturbance at the plant input, no command",
+              (("disturbance", "C3", "disturbance"),)),
+             ("figure4_error.png", "Figure 4. Error ref − y: after the command and the disturbance",
+              (("command_error", "C0", "command error"),
+               ("disturbance_error", "C3", "disturbance error"))))
+    names = []
+    for filename, suptitle, curves in specs:
+        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.0 * rows), squeeze=False)
+        for ax, loop, resp in zip(axes.flat, loops, responses):
+            unit, scale = DISPLAY[loop.output]
+            for key, color, label in curves:
+                t, y = resp[key]
+                ax.plot(t, scale * y, color=color, label=label)
+            dunit, dscale = DISPLAY[loop.disturbance.removeprefix("d_")]
+            ax.set_title(f"{loop.name}\ncommand {loop.command_step * scale:g} {unit}, "
+                         f"disturbance {loop.disturbance_step * dscale:g} {dunit}", fontsize=8)
+            ax.set_xlabel("time (s)")
+            ax.set_ylabel(f"{loop.output} ({unit})")
+            ax.grid(True, alpha=0.3)
+            if len(curves) > 1:
+                ax.legend(fontsize=7)
+        for ax in list(axes.flat)[len(loops):]:
+            ax.set_visible(False)
+        fig.suptitle(suptitle)
+        fig.tight_layout()
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=90)
+        plt.close(fig)
+        write_atomic(out_dir / filename, buffer.getvalue())
+        names.append(filename)
+    return names
+
+
+def _fmt(x: float | None, scale: float = 1.0, digits: int = 3, none: str = "∞") -> str:
+    if x is None:
+        return none
+    return f"{x * scale:.{digits}g}"
+
+
+def _pole_text(p: Sequence[float]) -> str:
+    re, im = p
+    return f"{re:.4g}" if abs(im) < 1e-12 else f"{re:.4g} ± {abs(im):.4g}j"
+
+
+def render_markdown(report: Mapping[str, Any]) -> str:
+    """Return the Markdown report from the JSON record built by :func:`build_report`."""
+    lines = [f"# Closed-loop control: {report['aircraft']} {report['condition']}", "",
+             report["method"], "",
+             "| loop | family | stable | GM (dB) | lower GM (dB) | PM (deg) | delay margin (s) "
+             "| rise (s) | settling (s) | overshoot (%) | e_ss command | e_ss disturbance "
+             "| margins met |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for name, r in report["loops"].items():
+        unit, scale = DISPLAY[r["output"]]
+        lines.append(
+            f"| {name} | {r['family']} | {'yes' if r['closed_loop_stable'] else '**no**'} "
+            f"| {_fmt(r['gain_margin_db'])} | {_fmt(r['lower_gain_margin_db'], none='none')} "
+            f"| {_fmt(r['phase_margin_deg'])} | {_fmt(r['delay_margin_s'])} "
+            f"| {_fmt(r['rise_time_s'])} | {_fmt(r['settling_time_s'])} "
+            f"| {_fmt(r['overshoot_percent'])} "
+            f"| {r['steady_state_error_command'] * scale:.2g} {unit} "
+            f"| {r['steady_state_error_disturbance'] * scale:.2g} {unit} "
+            f"| {'yes' if r['meets_margin_requirements'] else '**no**'} |")
+    if report.get("stabilization"):
+        lines += ["", "## Which loop stabilises the divergent Dutch roll and spiral", "",
+                  report["stabilization_statement"], "",
+                  "| loops closed | Dutch-roll pole (1/s) | ζ | spiral neighbourhood poles "
+                  "(|s| < 0.1) | all stable |", "|---|---|---|---|---|"]
+        for row in report["stabilization"]:
+            slow = ", ".join(_pole_text(p) for p in row["slow_poles"]) or "none"
+            lines.append(f"| {row['loops']} | {_pole_text(row['dutch_roll_pole'])} "
+                         f"| {row['dutch_roll_damping']:.3f} | {slow} "
+                         f"| {'yes' if row['all_stable'] else 'no'} |")
+    lqr = [(n, r) for n, r in report["loops"].items() if r["family"] == "lqr"]
+    if lqr:
+        lines += ["", "## LQR beside the single loops", "",
+                  "| LQR loop | single loop | settling (s) LQR / single | overshoot (%) "
+                  "| PM (deg) | disturbance peak |", "|---|---|---|---|---|---|"]
+        for name, r in lqr:
+            other = report["loops"].get(r["compare_with"] or "")
+            if other is None:
+                continue
+            lines.append(
+                f"| {name} | {r['compare_with']} | {_fmt(r['settling_time_s'])} / "
+                f"{_fmt(other['settling_time_s'])} | {_fmt(r['overshoot_percent'])} / "
+                f"{_fmt(other['overshoot_percent'])} | {_fmt(r['phase_margin_deg'])} / "
+                f"{_fmt(other['phase_margin_deg'])} | {r['disturbance_peak']:.3g} / "
+                f"{other['disturbance_peak']:.3g} {DISPLAY[r['output']][0]} |")
+    lines += ["", "## Loops", ""]
+    for name, r in report["loops"].items():
+        lines += [f"### {name}: {r['title']}", "",
+                  f"Gains: `{json.dumps(r['gains'])}`", "",
+                  "| break point | GM (dB) | lower GM (dB) | PM (deg) | delay margin (s) "
+                  "| gain crossover (rad/s) |", "|---|---|---|---|---|---|"]
+        for point, m in r["margins_per_loop"].items():
+            lines.append(f"| {point} | {_fmt(m['gain_margin_db'])} "
+                         f"| {_fmt(m['lower_gain_margin_db'], none='none')} | {_fmt(m['phase_margin_deg'])} "
+                         f"| {_fmt(m['delay_margin_s'])} | {_fmt(m['gain_crossover_rad_s'])} |")
+        poles = ", ".join(_pole_text(p) for p in r["closed_loop_poles"]
+                          if p[1] >= 0.0)
+        lines += ["", f"Closed-loop poles (1/s): {poles}", ""]
+    if report.get("figures"):
+        lines += ["## Figures", ""] + [f"![{f}]({f})" for f in report["figures"]]
+    return "\n".join(lines) + "\n"
+
+
+METHOD = (
+    "Loops: PID with derivative filter (derivative on the measurement), first-order actuators "
+    "(surfaces 0.05 s, thrust 1 s), first-order sensors (0.02 s; speed 0.1 s), step "
+    "disturbances at the plant input. PID gains minimise ∫t²e²dt after a unit step command "
+    f"(exact, from Lyapunov equations) under GM ≥ {GAIN_MARGIN_DB:g} dB, PM ≥ "
+    f"{PHASE_MARGIN_DEG:g}° (Nelder–Mead from a fixed grid; deterministic); the washed-out "
+    f"yaw damper places the Dutch roll at ζ = {DUTCH_ROLL_DAMPING}. LQR: Bryson's-rule "
+    "weights on plant, actuator and error-integral states. Margins are loop-at-a-time at "
+    "each controller output. Steady-state errors: final-value theorem (DC gain) on the "
+    "closed loop, for the step sizes shown in the figures (1° or 1 ft/s command; 1° or "
+    "100 lbf disturbance)."
+)
+
+
+def build_report(models: Mapping[str, ct.StateSpace], names: Sequence[str] | None, *,
+                 aircraft: str, condition: str) -> tuple[dict[str, Any], list[DesignedLoop]]:
+    """Design and evaluate the loops; return the JSON-ready report and the loops."""
+    loops = design_loops(models, names)
+    records = {}
+    for loop in loops:
+        record = loop_record(loop)
+        t = np.linspace(0.0, loop.horizon, 2001)
+        r = ct.forced_response(loop.closed[loop.output, loop.disturbance], timepts=t,
+                               inputs=loop.disturbance_step * np.ones_like(t))
+        record["disturbance_peak"] = float(np.max(np.abs(r.outputs))) * DISPLAY[loop.output][1]
+        records[loop.name] = record
+    report: dict[str, Any] = {"aircraft": aircraft, "condition": condition, "method": METHOD,
+                              "loops": records}
+    roll = next((l for l in loops if l.name == "roll_hold"), None)
+    if roll is not None:
+        rows = lateral_stabilization(models["lateral"], roll.design)
+        report["stabilization"] = rows
+        report["stabilization_statement"] = stabilization_statement(rows)
+    return report, loops
+
+
+def write_report(report: dict[str, Any], loops: Sequence[DesignedLoop], out_dir: Path) -> None:
+    """Write control.md, control.json and the three figures into ``out_dir``, atomically."""
+    report["figures"] = write_figures(loops, out_dir)
+    write_atomic(out_dir / "control.json", json.dumps(report, indent=2).encode())
+    write_atomic(out_dir / "control.md", render_markdown(report).encode())
