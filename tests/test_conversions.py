@@ -193,8 +193,9 @@ CASE = {**FC1, "alpha0": math.radians(8.0), "thrust_inclination": math.radians(3
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_conversion_is_the_exact_linearisation_of_the_model(seed):
     # Every coefficient non-zero, α0 = 8°, ε = 3°, so every rotation term is exercised.
-    # Central differences with these steps have truncation errors ~1e-8 relative and
-    # rounding ~1e-10; 1e-6 leaves a wide margin while a missing term (≥1e-3) would fail.
+    # The central differences agree to 3e-7 at worst (Xq, Xudot: entries far smaller than
+    # the X force, where rounding dominates); 1e-6 relative plus 1e-9 of the largest entry
+    # of the same force or moment keeps a margin, while a missing term (≥1e-3) would fail.
     c = _random_coefficients(seed)
     expected = _finite_difference_derivatives(c, CASE)
     converted = dimensional_from_dimensionless(c, include_udot=True, **CASE)
