@@ -15,8 +15,8 @@ of moment derivatives (M per u, w) as m·Rᵀ.
 Primed lateral derivatives are angular accelerations, (ṗ, ṙ) = J⁻¹·(L, N) for the x-z block
 of the inertia tensor: L' = (L/Ix + (Ixz/Ix)·N/Iz)·G, N' = (N/Iz + (Ixz/Iz)·L/Ix)·G,
 G = 1/(1 − Ixz²/(Ix·Iz)) (CR-2144 Section II; Etkin & Reid 1996 define the same primed
-derivatives). Being
-accelerations, they rotate between axes as vectors, without the inertias.
+derivatives). Being accelerations, they rotate between axes as vectors, without the
+inertias.
 
 Examples
 --------
