@@ -239,6 +239,13 @@ def _read_condition(name: str, table: dict[str, Any], where: str,
                 raise SmallpertError(f"{key_where}: expected an angle with |{key}| < 90 deg, "
                                      f"got {math.degrees(value):.6g} deg")
             record.values[key] = value
+    if "altitude" in record.values:
+        from analysis.atmosphere import standard_atmosphere
+
+        try:
+            standard_atmosphere(record.values["altitude"])
+        except SmallpertError as error:
+            raise SmallpertError(f"{where}: key 'altitude': {error}") from None
     _check_mass_properties(record, where)
     dimensional = _table(table, "dimensional", where, required=False)
     _check_keys(dimensional, DIMENSIONAL_KEYS, f"{where}: table 'dimensional'")

@@ -105,6 +105,8 @@ CASES = [
      ["condition 'FC1'", "key 'weight'", "wrong dimension", "write 'lbf'"]),
     ("angle for a slope", _fc1(lambda c: _set(c["dimensionless"], "Cma", "2.3 deg")),
      ["condition 'FC1'", "key 'dimensionless.Cma'", "wrong angle dimension", "1/rad"]),
+    ("altitude out of range", _fc1(lambda c: _set(c, "altitude", 1e9)),
+     ["condition 'FC1'", "key 'altitude'", "expected between"]),
     ("no number", _fc1(lambda c: _set(c, "Iz", "lots")),
      ["condition 'FC1'", "key 'Iz'", "expected a number or a string 'number unit'"]),
     ("weight and mass", _fc1(lambda c: _set(c, "mass", 439.0)),
