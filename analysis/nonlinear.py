@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cache
 from typing import Any
 
 import casadi as ca
@@ -74,6 +75,12 @@ class NonlinearModel:
         return np.asarray(self.state_derivative(x, u), dtype=float).ravel()
 
 
+@cache
+def _rigid_body() -> ca.Function:
+    """The generated implicit rigid-body function, built once per process."""
+    return rigid_body_implicit()
+
+
 def reference_thrust(data: AeroData, mass: tuple[float, ...], theta0: float) -> float:
     """Thrust T0 (lbf) balancing the body X equation at the reference point.
 
@@ -114,7 +121,7 @@ def build_model(data: AeroData, mass: tuple[float, ...], *,
     xdot = ca.SX.sym("xdot", len(STATES))
     u = ca.SX.sym("u", len(INPUTS))
     aero = aero_forces(data, x, xdot, u, thrust)
-    E, f = rigid_body_implicit()(x, aero.forces, aero.moments, ca.DM(mass))
+    E, f = _rigid_body()(x, aero.forces, aero.moments, ca.DM(mass))
     r = ca.mtimes(E, xdot) - f
     residual = ca.Function("residual", [xdot, x, u], [r], ["xdot", "x", "u"], ["r"])
     # r is affine in ẋ (α̇ enters linearly): ẋ = −(∂r/∂ẋ)⁻¹ r(0, x, u).

@@ -162,6 +162,10 @@ def _solve(equations: ca.Function, guess: list[float], limits: TrimLimits
     z = ca.SX.sym("z", len(UNKNOWNS))
     g = equations(z)[0]
     lower, upper = limits.bounds()
+    inside = all(lo <= value <= hi for lo, value, hi in zip(lower, guess, upper))
+    guess_norm = float(np.linalg.norm(np.asarray(equations(guess)[0], dtype=float)))
+    if inside and guess_norm <= 1e-6:  # already close (a re-anchored repeat): Newton only
+        return _polish(equations, g, z, np.asarray(guess, dtype=float), guess_norm)
     thrust_scale = max(abs(guess[4]), 1.0)
     scaling = np.array([1, 1, 1, 1, thrust_scale, 1, 1], dtype=float)
     zeta = ca.SX.sym("zeta", len(UNKNOWNS))
@@ -177,13 +181,19 @@ def _solve(equations: ca.Function, guess: list[float], limits: TrimLimits
     norm = float(np.linalg.norm(np.asarray(equations(z_best)[0], dtype=float)))
     if norm > 1e-6:
         return z_best, norm
+    return _polish(equations, g, z, z_best, norm)
+
+
+def _polish(equations: ca.Function, g: ca.SX, z: ca.SX, start: NDArray[np.float64],
+            norm: float) -> tuple[NDArray[np.float64], float]:
+    """Newton's method from a near root; keeps the start if Newton does not improve it."""
     newton = ca.rootfinder("trim_newton", "newton", ca.Function("g", [z], [g]),
                            {"abstol": 1e-15, "max_iter": 30, "error_on_fail": False})
-    z_root = np.asarray(newton(z_best), dtype=float).ravel()
+    z_root = np.asarray(newton(start), dtype=float).ravel()
     root_norm = float(np.linalg.norm(np.asarray(equations(z_root)[0], dtype=float)))
     if np.all(np.isfinite(z_root)) and root_norm <= norm:
         return z_root, root_norm
-    return z_best, norm
+    return start, norm
 
 
 def trim(model: NonlinearModel, *, airspeed: float | None = None,

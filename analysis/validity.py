@@ -138,9 +138,9 @@ def simulate(trim: TrimResult, manoeuvre: str, amplitude_deg: float) -> Response
     times, nonlinear_states, linear_states = [], [], []
     x, dx = trim.x.copy(), np.zeros(n)
     for start, end, du in _input_history(manoeuvre, amplitude):
-        grid = np.linspace(start, end, int(round((end - start) / _STEP)) + 1)
+        grid = np.linspace(start, end, round((end - start) / _STEP) + 1)
         u = trim.u + du
-        solution = solve_ivp(lambda t, state: trim.model.update(t, state, u),
+        solution = solve_ivp(lambda t, state, u=u: trim.model.update(t, state, u),
                              (start, end), x, method="DOP853", t_eval=grid,
                              rtol=1e-10, atol=1e-10)
         # Exact propagation of dx' = A dx + B du over one grid step (Van Loan's block

@@ -62,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"{report['condition']}: three linearisations at the trim "
           f"(alpha {np.degrees(trim.alpha):.4f} deg)")
     for family, data in report["families"].items():
-        states, inputs = report["states"][family], report["inputs"][family]
+        states = report["states"][family]
         M = np.array(data["symbolic"]["M"])
         symbolic_A = np.linalg.solve(M, np.array(data["symbolic"]["A"]))
         print(f"\n{family}: M^-1 A of the symbolic model (generated, converted derivatives)")

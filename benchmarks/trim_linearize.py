@@ -1,0 +1,101 @@
+"""Trim + linearisation: CasADi (IPOPT/Newton + AD) vs python-control (root finding + FD).
+
+Both routes work on the same nonlinear F-104A FC1 model (analysis.nonlinear) in the same
+run: ours is analysis.trim.trim followed by analysis.linearize.linearize; python-control's
+is find_operating_point on the model as a NonlinearIOSystem (free u, w, theta, delta_e,
+delta_T; V and zero u', w', q', h' imposed) followed by its finite-difference linearize.
+Each linearisation is compared with the symbolic small-perturbation model evaluated with
+the converted derivatives at our trim (analysis.linearize), relative to each row's largest
+entry of the explicit form. Prints median wall times over repeats and their ratio.
+
+Run: python benchmarks/trim_linearize.py [--repeats N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+import time
+
+import control
+import numpy as np
+
+from analysis.aircraft import load_aircraft
+from analysis.linearize import (
+    _to_symbolic_explicit,
+    linearize,
+    row_relative_difference,
+    symbolic_matrices,
+)
+from analysis.nonlinear import INPUTS, STATES, nonlinear_model
+from analysis.trim import trim
+
+
+def python_control_route(model, airspeed: float):
+    """find_operating_point + linearize on the model as a NonlinearIOSystem."""
+    system = control.nlsys(
+        model.update, lambda t, x, u, params: np.array([np.linalg.norm(x[:3])]),
+        states=list(STATES), inputs=list(INPUTS), outputs=["V"], name="aircraft")
+    alpha = model.aero.alpha0
+    x0 = np.zeros(len(STATES))
+    x0[0], x0[2], x0[7] = airspeed * math.cos(alpha), airspeed * math.sin(alpha), alpha
+    u0 = np.array([0.0, 0.0, 0.0, 0.0])
+    derivs = np.zeros(len(STATES))
+    fixed_states = [i for i, name in enumerate(STATES) if name not in ("u", "w", "theta")]
+    point = control.find_operating_point(
+        system, x0, u0, [airspeed], state_indices=fixed_states, input_indices=[2, 3],
+        output_indices=[0], derivs=derivs, deriv_indices=[0, 2, 4, 11])
+    linear = control.linearize(system, point.states, point.inputs)
+    return point, np.asarray(linear.A), np.asarray(linear.B)
+
+
+def _accuracy(A, B, ours, symbolic) -> float:
+    blocks = _to_symbolic_explicit(A, B, ours)
+    worst = 0.0
+    for family, (M, As, Bs) in symbolic.items():
+        worst = max(worst, row_relative_difference(blocks[family][0], np.linalg.solve(M, As)),
+                    row_relative_difference(blocks[family][1], np.linalg.solve(M, Bs)))
+    return worst
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=7)
+    args = parser.parse_args()
+    f104a = load_aircraft("f104a")
+    condition = f104a.condition("FC1")
+    model = nonlinear_model(f104a, condition)
+
+    ours_times, pc_times = [], []
+    for _ in range(args.repeats):
+        start = time.perf_counter()
+        ours = trim(model)
+        lin = linearize(ours)
+        ours_times.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        point, pc_A, pc_B = python_control_route(model, condition.airspeed)
+        pc_times.append(time.perf_counter() - start)
+
+    symbolic = symbolic_matrices(ours)
+    ad_A, ad_B = lin.explicit()
+    pc_alpha = math.atan2(point.states[2], point.states[0])
+    pc_xdot = model.update(0.0, point.states, point.inputs)
+    ours_median, pc_median = statistics.median(ours_times), statistics.median(pc_times)
+    print(f"F-104A FC1, {args.repeats} repeats, median wall time")
+    print(f"  CasADi trim + AD linearize           {1e3 * ours_median:9.1f} ms")
+    print(f"  python-control operating point + FD  {1e3 * pc_median:9.1f} ms")
+    print(f"  ratio python-control / CasADi        {pc_median / ours_median:9.2f}")
+    print("trim (alpha deg, elevator deg, thrust lbf, largest |u', w', q'| )")
+    print(f"  CasADi          {math.degrees(ours.alpha):.9f} {math.degrees(ours.elevator):.9f} "
+          f"{ours.thrust:.6f} {np.max(np.abs(model.update(0, ours.x, ours.u)[[0, 2, 4]])):.2e}")
+    print(f"  python-control  {math.degrees(pc_alpha):.9f} {math.degrees(point.inputs[0]):.9f} "
+          f"{model.reference_thrust + point.inputs[1]:.6f} "
+          f"{np.max(np.abs(pc_xdot[[0, 2, 4]])):.2e}")
+    print("linearisation vs symbolic model (max |difference| / row's largest entry)")
+    print(f"  CasADi AD                            {_accuracy(ad_A, ad_B, ours, symbolic):.2e}")
+    print(f"  python-control finite differences    {_accuracy(pc_A, pc_B, ours, symbolic):.2e}")
+
+
+if __name__ == "__main__":
+    main()
