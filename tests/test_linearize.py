@@ -142,3 +142,50 @@ def test_linearize_command_compare_json(capsys):
     difference = document["max_relative_difference"]
     assert difference["ad_vs_symbolic"] < 1e-9
     assert difference["finite_difference_vs_symbolic"] > difference["ad_vs_symbolic"]
+
+
+@pytest.mark.parametrize("seed, airspeed, altitude, gamma_deg", [
+    (1, 350.0, 5000.0, 2.0),
+    (2, 260.0, 0.0, -3.0),
+    (3, 500.0, 20000.0, 0.0),
+])
+def test_every_derivative_term_agrees_away_from_the_reference(f104a, seed, airspeed,
+                                                              altitude, gamma_deg):
+    # FC1 leaves CLq, CLadot, CLu, CDu, Cmu, CDde, CYp, CYr, CYda blank (0), so its
+    # comparison never exercises their terms; seeded random values do, at trims away from
+    # the reference speed and density, climbing and descending, with an inclined thrust
+    # line. Same mathematics on both sides: rounding only (1e-9), zeros exactly zero.
+    from dataclasses import replace
+
+    from analysis.nonlinear import build_model, nonlinear_model
+    from analysis.trim import trim
+
+    rng = np.random.default_rng(seed)
+    base = nonlinear_model(f104a, f104a.condition("FC1"))
+    coefficients = dict(base.aero.coefficients)
+    for name in ("CLq", "CLadot", "CLu", "CDu", "Cmu", "CDde", "CYp", "CYr", "CYda"):
+        coefficients[name] = float(rng.uniform(-0.5, 0.5))
+    data = replace(base.aero, coefficients=coefficients,
+                   thrust_inclination=float(rng.uniform(-0.05, 0.05)))
+    result = trim(build_model(data, base.mass), airspeed=airspeed, altitude=altitude,
+                  gamma=math.radians(gamma_deg))
+    ad, symbolic = symbolic_form(linearize(result), result), symbolic_matrices(result)
+    for family in ("longitudinal", "lateral"):
+        for name, a, s in zip("MAB", ad[family], symbolic[family]):
+            assert relative_difference(a, s) < 1e-9, (family, name)
+            assert np.array_equal(a == 0.0, s == 0.0), (family, name)
+
+
+def test_analysis_never_imports_sympy():
+    # House rule: analysis/ is numeric only. A fresh interpreter imports this issue's
+    # modules and must not have loaded sympy.
+    import subprocess
+    import sys
+
+    code = ("import sys, analysis.atmosphere, analysis.aero, analysis.nonlinear, "
+            "analysis.trim, analysis.linearize, analysis.validity, analysis.commands.trim, "
+            "analysis.commands.linearize, analysis.commands.validity; "
+            "print('sympy' in sys.modules)")
+    output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True).stdout.strip()
+    assert output == "False"
