@@ -145,7 +145,16 @@ def finite_difference_linearization(trim: TrimResult, *, eps: float = 1e-6
 
 
 def nonlinear_iosystem(trim: TrimResult) -> Any:
-    """The trimmed model as a python-control ``NonlinearIOSystem`` (outputs = states)."""
+    """The trimmed model as a python-control ``NonlinearIOSystem`` (outputs = states).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> nonlinear_iosystem(trim_condition(f104a, f104a.condition("FC1"))).nstates
+    12
+    """
     import control
 
     return control.nlsys(trim.model.update, None, states=list(STATES), inputs=list(INPUTS),
@@ -157,6 +166,14 @@ def dimensionless_at_trim(trim: TrimResult) -> dict[str, float]:
 
     CL and CD become their trimmed values; the speed derivatives, defined per
     (V − V0)/V0 in the model, are rescaled to per (V − V_trim)/V_trim.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> round(dimensionless_at_trim(trim_condition(f104a, f104a.condition("FC1")))["CL"], 4)
+    0.7371
     """
     data = trim.model.aero
     coefficients = dict(data.coefficients)
@@ -167,7 +184,16 @@ def dimensionless_at_trim(trim: TrimResult) -> dict[str, float]:
 
 
 def symbolic_derivatives(trim: TrimResult) -> dict[str, float]:
-    """Dimensional derivatives from the data conversion at the trim, plus U0, W0, θ0, g."""
+    """Dimensional derivatives from the data conversion at the trim, plus U0, W0, θ0, g.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> round(symbolic_derivatives(trim_condition(f104a, f104a.condition("FC1")))["Zw"], 3)
+    -0.571
+    """
     from analysis.conversions import dimensional_from_dimensionless
 
     _require_wings_level(trim)
@@ -192,6 +218,15 @@ def symbolic_matrices(trim: TrimResult, *, complete: bool = True
 
     With ``complete`` the longitudinal M gets the conversion's u̇ derivatives
     (:func:`complete_alpha_rate_column`); without, it is the generated model as is.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> M, A, B = symbolic_matrices(trim_condition(f104a, f104a.condition("FC1")))["lateral"]
+    >>> A.shape, B.shape
+    ((6, 6), (6, 2))
     """
     from generated import lateral_extended, longitudinal_extended
 
@@ -212,6 +247,16 @@ def symbolic_form(lin: Linearization, trim: TrimResult
 
     Longitudinal: u and w rows / m, q row / Iy. Lateral: v → β = v/V (column × V, row
     / (m V)); the p and r rows premultiplied by [[Ix, −Ixz], [−Ixz, Iz]]⁻¹ (primed).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> fc1 = trim_condition(f104a, f104a.condition("FC1"))
+    >>> E, A, B = symbolic_form(linearize(fc1), fc1)["longitudinal"]
+    >>> round(float(A[1, 1]), 3)  # Zw, 1/s (CR-2144: -0.570)
+    -0.571
     """
     m, Ix, Iy, Iz, Ixz, _g = trim.model.mass
     V = trim.airspeed
@@ -242,6 +287,12 @@ def complete_alpha_rate_column(M: NDArray[np.float64], derivatives: dict[str, fl
 
     The conversion's Xu̇, Zu̇, Mu̇ (from α̇ = (u ẇ − w u̇)/(u² + w²)) enter the u̇ column the
     way Xẇ, Zẇ, Mẇ enter the ẇ column: M[u, u̇] = 1 − Xu̇, M[w, u̇] = −Zu̇, M[q, u̇] = −Mu̇.
+
+    Examples
+    --------
+    >>> M = complete_alpha_rate_column(np.eye(4), {"Xudot": 0.5, "Zudot": 0.0, "Mudot": 0.1})
+    >>> M[:, 0].tolist()
+    [0.5, 0.0, -0.1, 0.0]
     """
     completed = np.array(M, dtype=float)
     completed[0, 0] -= derivatives["Xudot"]
@@ -255,6 +306,11 @@ def relative_difference(a: NDArray[np.float64], b: NDArray[np.float64]) -> float
 
     An entry that is zero in one and not in the other counts 1: structural zeros must
     be exactly zero.
+
+    Examples
+    --------
+    >>> relative_difference(np.array([1.0, 0.0]), np.array([1.0, 1e-300]))
+    1.0
     """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     scale = np.maximum(np.abs(a), np.abs(b))
@@ -269,6 +325,11 @@ def row_relative_difference(a: NDArray[np.float64], b: NDArray[np.float64]) -> f
     For explicit forms E⁻¹A, whose entries can cancel analytically (in level flight the
     pitch-acceleration response to θ is exactly zero but computes to rounding noise), a
     per-entry relative difference is meaningless; the row's scale is not.
+
+    Examples
+    --------
+    >>> row_relative_difference(np.array([[2.0, 1e-18]]), np.array([[2.0, 0.0]]))
+    5e-19
     """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     scale = np.max(np.abs(b), axis=-1, keepdims=True)

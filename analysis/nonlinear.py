@@ -113,6 +113,16 @@ def build_model(data: AeroData, mass: tuple[float, ...], *,
     mass : (m, Ix, Iy, Iz, Ixz, g).
     theta0 : reference pitch attitude for T0 (default α0: level reference flight).
     thrust : reference thrust T0 to use instead of :func:`reference_thrust`.
+
+    Examples
+    --------
+    >>> data = AeroData(S=196.1, b=21.94, cbar=9.55, density=0.0023769, airspeed=286.9,
+    ...                 alpha0=0.0, stability_alpha=0.0, thrust_inclination=0.0,
+    ...                 coefficients={"CL": 0.735, "CD": 0.263, "CLa": 3.44, "Cma": -0.64,
+    ...                               "Cmde": -1.46})
+    >>> model = build_model(data, (439.05, 3582.0, 55802.0, 56669.0, 2658.0, 32.174))
+    >>> round(model.reference_thrust, 1)
+    5045.2
     """
     mass = tuple(float(value) for value in mass)
     if thrust is None:

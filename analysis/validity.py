@@ -167,14 +167,36 @@ def simulate(trim: TrimResult, manoeuvre: str, amplitude_deg: float) -> Response
 def amplitude_study(trim: TrimResult,
                     amplitudes_deg: dict[str, tuple[float, ...]] | None = None
                     ) -> dict[str, list[Response]]:
-    """Responses of every manoeuvre at increasing amplitudes (default :data:`AMPLITUDES_DEG`)."""
+    """Responses of every manoeuvre at increasing amplitudes (default :data:`AMPLITUDES_DEG`).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> fc1 = trim_condition(f104a, f104a.condition("FC1"))
+    >>> study = amplitude_study(fc1, {"aileron pulse": (1.0, 2.0)})
+    >>> [r.amplitude_deg for r in study["aileron pulse"]]
+    [1.0, 2.0]
+    """
     amplitudes_deg = AMPLITUDES_DEG if amplitudes_deg is None else amplitudes_deg
     return {manoeuvre: [simulate(trim, manoeuvre, a) for a in amplitudes]
             for manoeuvre, amplitudes in amplitudes_deg.items()}
 
 
 def error_table(study: dict[str, list[Response]]) -> list[dict[str, Any]]:
-    """One row per manoeuvre and amplitude: the linear model's error per output."""
+    """One row per manoeuvre and amplitude: the linear model's error per output.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> fc1 = trim_condition(f104a, f104a.condition("FC1"))
+    >>> rows = error_table(amplitude_study(fc1, {"aileron pulse": (1.0,)}))
+    >>> rows[0]["relative_error"]["phi"] < 0.01
+    True
+    """
     return [{"manoeuvre": manoeuvre, "input": MANOEUVRES[manoeuvre]["input"],
              "amplitude_deg": response.amplitude_deg,
              "peak_response": {name: float(np.max(np.abs(values)))
@@ -184,7 +206,15 @@ def error_table(study: dict[str, list[Response]]) -> list[dict[str, Any]]:
 
 
 def markdown_table(rows: list[dict[str, Any]]) -> str:
-    """The error table as Markdown: one line per amplitude, percent error per output."""
+    """The error table as Markdown: one line per amplitude, percent error per output.
+
+    Examples
+    --------
+    >>> rows = [{"manoeuvre": "aileron pulse", "input": "delta_a", "amplitude_deg": 1.0,
+    ...          "peak_response": {"phi": 2.4}, "relative_error": {"phi": 0.0002}}]
+    >>> print(markdown_table(rows).splitlines()[4])
+    | 1 | 0.02 % |
+    """
     lines = []
     for manoeuvre in dict.fromkeys(row["manoeuvre"] for row in rows):
         chosen = [row for row in rows if row["manoeuvre"] == manoeuvre]
@@ -201,7 +231,18 @@ def markdown_table(rows: list[dict[str, Any]]) -> str:
 
 
 def validity_figure(study: dict[str, list[Response]]) -> Any:
-    """Responses per degree of input (nonlinear solid, linear dashed) and error vs amplitude."""
+    """Responses per degree of input (nonlinear solid, linear dashed) and error vs amplitude.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.trim import trim_condition
+    >>> f104a = load_aircraft("f104a")
+    >>> fc1 = trim_condition(f104a, f104a.condition("FC1"))
+    >>> figure = validity_figure(amplitude_study(fc1, {"aileron pulse": (1.0,)}))
+    >>> len(figure.axes)
+    2
+    """
     import matplotlib
 
     matplotlib.use("Agg")

@@ -189,3 +189,16 @@ def test_analysis_never_imports_sympy():
     output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True).stdout.strip()
     assert output == "False"
+
+
+@pytest.mark.parametrize("module", ["analysis.atmosphere", "analysis.aero",
+                                    "analysis.nonlinear", "analysis.trim",
+                                    "analysis.linearize", "analysis.validity"])
+def test_docstring_examples_run(module):
+    # The numpydoc examples are part of the documentation: they must stay true.
+    import doctest
+    import importlib
+
+    result = doctest.testmod(importlib.import_module(module))
+    assert result.attempted > 0
+    assert result.failed == 0
