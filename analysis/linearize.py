@@ -77,15 +77,34 @@ class Linearization:
         """(E⁻¹A, E⁻¹B), solved numerically."""
         return np.linalg.solve(self.E, self.A), np.linalg.solve(self.E, self.B)
 
-    def statespace(self) -> Any:
-        """The explicit form as a python-control ``StateSpace`` with named signals."""
+    def statespace(self, family: str | None = None) -> Any:
+        """The explicit form as a python-control ``StateSpace`` with named signals.
+
+        Parameters
+        ----------
+        family : None for all twelve states and four inputs, or "longitudinal"
+            (u, w, q, θ, x_E, h; δe, δT) or "lateral" (v, p, r, φ, ψ, y_E; δa, δr).
+
+        Examples
+        --------
+        >>> from analysis.aircraft import load_aircraft
+        >>> from analysis.trim import trim_condition
+        >>> f104a = load_aircraft("f104a")
+        >>> lin = linearize(trim_condition(f104a, f104a.condition("FC1")))
+        >>> lin.statespace("lateral").input_labels
+        ['delta_a', 'delta_r']
+        """
         import control
 
-        A, B = self.explicit()
-        return control.ss(A, B, np.eye(len(self.states)), np.zeros((len(self.states),
-                                                                    len(self.inputs))),
-                          states=list(self.states), inputs=list(self.inputs),
-                          outputs=list(self.states), name="linearized")
+        states, inputs = {None: (self.states, self.inputs),
+                          "longitudinal": (LONGITUDINAL_STATES, LONGITUDINAL_INPUTS),
+                          "lateral": (LATERAL_STATES, LATERAL_INPUTS)}[family]
+        E, A, B = self.block(states, inputs)
+        n = len(states)
+        return control.ss(np.linalg.solve(E, A), np.linalg.solve(E, B), np.eye(n),
+                          np.zeros((n, len(inputs))), states=list(states),
+                          inputs=list(inputs), outputs=list(states),
+                          name=f"linearized {family or 'full'}")
 
 
 def linearize(trim: TrimResult) -> Linearization:

@@ -202,3 +202,14 @@ def test_docstring_examples_run(module):
     result = doctest.testmod(importlib.import_module(module))
     assert result.attempted > 0
     assert result.failed == 0
+
+
+def test_block_statespace_has_the_full_models_poles(level):
+    # The blocks are exactly decoupled, so the full model's poles are the union of the
+    # longitudinal and lateral blocks' poles (to eigenvalue rounding, 1e-9).
+    lin = linearize(level)
+    full = np.sort_complex(lin.statespace().poles())
+    parts = np.sort_complex(np.concatenate([lin.statespace("longitudinal").poles(),
+                                            lin.statespace("lateral").poles()]))
+    assert np.allclose(full, parts, rtol=1e-9, atol=1e-12)
+    assert lin.statespace("longitudinal").state_labels == ["u", "w", "q", "theta", "x_E", "h"]
