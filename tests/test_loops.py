@@ -1,0 +1,100 @@
+"""Loop building blocks and the steady-state behaviour of every designed FC1 loop."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from analysis.control_report import LOOP_NAMES
+from analysis.loop_metrics import dc_gain, simulated_final_value
+from analysis.loops import Feedback, Gains, build_loop, pid_controller, select_states, \
+    washout_controller
+from control_fixtures import fc1_loops, fc1_models, lateral_plant, longitudinal_plant
+
+
+def test_hand_typed_plants_match_the_project_models():
+    # Two routes to the same FC1 matrices: the reference file's equations typed in here and
+    # analysis.statespace over generated/. Same numbers, so only rounding may differ (1e-12).
+    models = fc1_models()
+    lon = longitudinal_plant()
+    lat = select_states(models["lateral"], ["beta", "p", "r", "phi", "psi"])
+    np.testing.assert_allclose(models["longitudinal"].A, lon.A, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(models["longitudinal"].B, lon.B, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(lat.A, lateral_plant().A, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(lat.B, lateral_plant().B, rtol=1e-12, atol=1e-15)
+
+
+def test_pid_frequency_response_is_the_textbook_law():
+    # u = sign·(kp·(r − y) + ki/s·(r − y) − kd·s/(tf·s + 1)·y), evaluated directly.
+    g = Gains(kp=1.3, ki=0.7, kd=0.4, tf=0.05)
+    pid = pid_controller(g, -1.0, measured="theta", output="delta_e_cmd", name="pitch")
+    for w in (0.01, 0.3, 2.0, 40.0):
+        s = 1j * w
+        from_ref = -(g.kp + g.ki / s)
+        from_meas = -(-(g.kp + g.ki / s) - g.kd * s / (g.tf * s + 1.0))
+        resp = pid(s)
+        assert resp[0, 0] == pytest.approx(from_ref, rel=1e-12)
+        assert resp[0, 1] == pytest.approx(from_meas, rel=1e-12)
+
+
+def test_washout_blocks_steady_rate_and_passes_fast_rate():
+    # tw·s/(tw·s + 1): zero at DC, → 1 at high frequency (times sign·kp).
+    yd = washout_controller(Gains(kp=1.7, tw=1.0), 1.0, measured="r", output="delta_r_cmd",
+                            name="yaw_damper")
+    assert abs(complex(yd(1e-9))) < 1e-8
+    assert complex(yd(1e6j)) == pytest.approx(1.7, rel=1e-5)
+
+
+def test_select_states_refuses_to_drop_a_state_that_feeds_others():
+    plant = lateral_plant()
+    with pytest.raises(ValueError, match="feed kept states"):
+        select_states(plant, ["beta", "p", "phi", "psi"])  # r drives β̇, ṗ, φ̇, ψ̇
+
+
+def test_closed_loop_signals_are_named():
+    plant = select_states(longitudinal_plant(), ["u", "w", "q", "theta"])
+    cl = build_loop(plant, [Feedback("pitch", "theta", "delta_e", -1.0)],
+                    {"pitch": Gains(kp=1.0, ki=1.0, kd=0.5)}, {"delta_e": 0.05})
+    assert {"theta_ref", "d_delta_e", "d_delta_T", "d_theta"} <= set(cl.input_labels)
+    assert {"theta", "theta_error", "delta_e_cmd", "delta_e_act"} <= set(cl.output_labels)
+    assert cl.nstates == 4 + 4  # plant, actuator, sensor, integrator, derivative filter
+
+
+def _horizon(loop) -> float:
+    # twelve time constants of the slowest closed-loop pole: its residue has decayed by
+    # e^-12 ≈ 6e-6, so the simulated final value is within ~1e-5 of the limit
+    return 12.0 / float(np.min(np.abs(loop.evaluation.poles.real)))
+
+
+@pytest.mark.parametrize("name", LOOP_NAMES)
+def test_integral_action_zero_error_to_command_by_final_value_theorem(name):
+    # Final-value theorem: e(∞) = 1 − T(0) with T the closed loop from command to output;
+    # T(0) = −C·A⁻¹·B is exactly 1 with an integrator in the loop (rounding only: 1e-9).
+    loop = fc1_loops()[name]
+    assert dc_gain(loop.closed, loop.command, loop.output) == pytest.approx(1.0, abs=1e-9)
+    assert dc_gain(loop.closed, loop.command, f"{loop.output}_error") == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("name", LOOP_NAMES)
+def test_integral_action_rejects_plant_input_disturbance_by_final_value_theorem(name):
+    loop = fc1_loops()[name]
+    assert dc_gain(loop.closed, loop.disturbance, loop.output) == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("name", LOOP_NAMES)
+def test_integral_action_by_simulation(name):
+    # Second route: simulate a unit step for 12 slowest time constants (see _horizon);
+    # tolerance 1e-4 covers the e^-12 residue times modal gains of up to ~10.
+    loop = fc1_loops()[name]
+    t_end = _horizon(loop)
+    assert simulated_final_value(loop.closed, loop.command, loop.output, t_end) == \
+        pytest.approx(1.0, abs=1e-4)
+    assert simulated_final_value(loop.closed, loop.disturbance, loop.output, t_end) == \
+        pytest.approx(0.0, abs=1e-4)
+
+
+def test_output_disturbance_is_rejected_at_the_measurement():
+    # A constant offset d added to the measured θ: the plant settles at θ = −d, so that the
+    # measurement θ + d equals the zero command (final-value theorem, exact up to rounding).
+    loop = fc1_loops()["theta_elevator"]
+    assert dc_gain(loop.closed, "d_theta", "theta") == pytest.approx(-1.0, abs=1e-9)
