@@ -1,7 +1,7 @@
 """Trim + linearisation: CasADi (IPOPT/Newton + AD) vs python-control (root finding + FD).
 
-Both routes work on the same nonlinear F-104A FC1 model (analysis.nonlinear) in the same
-run: ours is analysis.trim.trim followed by analysis.linearize.linearize; python-control's
+Both routes work on the same nonlinear F-104A FC1 model (analysis.nonlinear, stability
+axes at the trimmed alpha, so that our trim does not re-anchor them) in the same run: ours is analysis.trim.trim followed by analysis.linearize.linearize; python-control's
 is find_operating_point on the model as a NonlinearIOSystem (free u, w, theta, delta_e,
 delta_T; V and zero u', w', q', h' imposed) followed by its finite-difference linearize.
 Each linearisation is compared with the symbolic small-perturbation model evaluated with
@@ -16,7 +16,13 @@ from __future__ import annotations
 import argparse
 import math
 import statistics
+import sys
 import time
+from pathlib import Path
+
+# Running a script puts its directory first on sys.path; a benchmark named control.py
+# beside this one would then shadow python-control.
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).parent.resolve()]
 
 import control
 import numpy as np
@@ -65,7 +71,9 @@ def main() -> None:
     args = parser.parse_args()
     f104a = load_aircraft("f104a")
     condition = f104a.condition("FC1")
-    model = nonlinear_model(f104a, condition)
+    # The model with its stability axes at the trimmed alpha (what analysis.trim.trim
+    # settles on): both routes then linearise exactly the same model.
+    model = trim(nonlinear_model(f104a, condition)).model
 
     ours_times, pc_times = [], []
     for _ in range(args.repeats):
