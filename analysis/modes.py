@@ -311,7 +311,7 @@ def _name_dynamic(names, eigenvalues, vectors, airspeed) -> list[tuple[str, tupl
     def share(wanted, among):
         return lambda i: _share(names, vectors[:, i], eigenvalues[i], airspeed, wanted, among)
 
-    flat = lambda group: tuple(i for u in group for i in u)  # noqa: E731
+    flat = lambda group: tuple(i for u in group for i in u)
     if set(names) == set(LONGITUDINAL_DYNAMIC) and len(eigenvalues) == 4:
         short, phugoid = _best_pair(units, share("w", ("u", "w", "theta")))
         return [("short period", flat(short)), ("phugoid", flat(phugoid))]

@@ -51,7 +51,7 @@ def save_figure(figure, directory: Path | str, stem: str) -> list[Path]:
         handle, temporary = tempfile.mkstemp(dir=directory, prefix=f".{stem}.", suffix=f".{fmt}")
         try:
             with os.fdopen(handle, "wb") as stream:
-                figure.savefig(stream, format=fmt, dpi=120)
+                figure.savefig(stream, format=fmt, dpi=100)
             os.replace(temporary, target)
         except BaseException:
             os.unlink(temporary)
@@ -64,9 +64,19 @@ def _pyplot():
     import matplotlib
 
     matplotlib.use("Agg")
+    # SVG text stays text (smaller files, several times faster to write than glyph paths).
+    matplotlib.rcParams["svg.fonttype"] = "none"
     import matplotlib.pyplot as plt
 
     return plt
+
+
+def _plain_log_ticks(axis) -> None:
+    """Label a log axis 0.001, 0.1, 10 rather than with mathtext powers (slow to lay out)."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    axis.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
+    axis.xaxis.set_minor_formatter(NullFormatter())
 
 
 def step_figure(panels: list[tuple[object, str, str, str]], horizons: dict[str, Horizons],
@@ -99,7 +109,8 @@ def step_figure(panels: list[tuple[object, str, str, str]], horizons: dict[str, 
     for axis in list(axes.flat)[len(panels):]:
         axis.set_visible(False)
     which = "short window (fast modes)" if window == "short" else "long window (slow modes)"
-    figure.suptitle(f"Open-loop step responses from trim, {which}")
+    figure.suptitle(f"Open-loop step responses from trim, {which}; linear model, "
+                    "meaningful while the perturbations stay small")
     return figure
 
 
@@ -111,16 +122,20 @@ def pole_zero_figure(groups: dict[str, list[FactoredTransferFunction]]):
     for axis, (family, tfs) in zip(axes.flat, groups.items()):
         poles = np.array(tfs[0].all_poles) if tfs else np.zeros(0)
         axis.plot(poles.real, poles.imag, "kx", ms=9, mew=2, label="poles")
+        reals = [abs(z.real) for tf in tfs for z in np.concatenate([tf.zero_roots(), poles])]
+        limit = 2.0 * max(reals, default=1.0)
+        axis.set_xlim(-limit, limit)
         for tf in tfs:
             zeros = tf.zero_roots()
             axis.plot(zeros.real, zeros.imag, "o", mfc="none",
                       label=f"zeros of {symbol(tf.output)}/{symbol(tf.input)}")
         axis.axhline(0.0, color="0.6", lw=0.6)
         axis.axvline(0.0, color="0.6", lw=0.6)
-        axis.set_xlabel("real part (1/s)")
+        axis.set_xlabel("real part (1/s), symmetric log scale")
         axis.set_ylabel("imaginary part (rad/s)")
         axis.set_title(f"{family}: poles and transmission zeros")
         axis.set_xscale("symlog", linthresh=0.01)
+        _plain_log_ticks(axis)
         axis.legend(fontsize=8)
         axis.grid(alpha=0.3)
     return figure
@@ -152,6 +167,7 @@ def bode_figure(tfs: list[FactoredTransferFunction]):
         phase.set_xlabel("frequency (rad/s)")
         for axis in (magnitude, phase):
             axis.grid(alpha=0.3)
+            _plain_log_ticks(axis)
     for k in range(len(tfs), rows // 2 * columns):
         axes[2 * (k // columns), k % columns].set_visible(False)
         axes[2 * (k // columns) + 1, k % columns].set_visible(False)

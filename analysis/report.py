@@ -18,8 +18,12 @@ from analysis.modes import ModeSet, identify_modes
 from analysis.residues import residue_of
 from analysis.responses import Horizons, choose_horizons
 from analysis.statespace import LinearModel, lateral_system, longitudinal_system
-from analysis.transfer import Check, FactoredTransferFunction, check_transfer_function
-from analysis.transfer import transfer_function
+from analysis.transfer import (
+    Check,
+    FactoredTransferFunction,
+    check_transfer_function,
+    transfer_function,
+)
 
 # The seed report's Figure 1 channels, then the rate versions it actually plotted.
 SEED_CHANNELS = (("longitudinal", "delta_e", "theta"), ("longitudinal", "delta_T", "theta"),
@@ -114,8 +118,8 @@ def analyze_condition(aircraft, condition) -> ConditionAnalysis:
     --------
     >>> from analysis.aircraft import load_aircraft
     >>> a = load_aircraft("f104a")
-    >>> analyze_condition(a, a.condition("M0.8")).omitted["longitudinal"][:28]
-    'no longitudinal data in f104a'
+    >>> analyze_condition(a, a.condition("M0.8")).omitted["longitudinal"][:34]
+    'no longitudinal data in f104a.toml'
     """
     key = Path(getattr(aircraft, "path", "") or "").stem
     families, omitted = {}, {}
@@ -243,9 +247,9 @@ def write_report(analysis: ConditionAnalysis, directory: Path | str, *,
 
 def write_figures(analysis: ConditionAnalysis, directory: Path) -> list[Path]:
     """Write Figure 1 (two windows), the pole-zero map and the Bode plots."""
-    from analysis.plots import bode_figure, pole_zero_figure, save_figure, step_figure
-
     import matplotlib.pyplot as plt
+
+    from analysis.plots import bode_figure, pole_zero_figure, save_figure, step_figure
 
     fams = analysis.families
     panels = [(fams[f].model_for(o), i, o, f) for f, i, o in SEED_CHANNELS if f in fams]

@@ -50,22 +50,25 @@ def _shapes(modes: ModeSet) -> str:
 def markdown_report(analysis, summary: dict) -> str:
     """Return report.md: stability, modes beside CR-2144, mode shapes, transfer functions."""
     out = [f"# Linear analysis: {analysis.aircraft}, condition {analysis.condition}", "",
-           "Small-perturbation models in body axes (ft, slug, s, lbf, rad inside; angles "
-           "shown in rad unless marked). Written by `smallpert analyze`.", "",
+           ("Small-perturbation models in body axes (ft, slug, s, lbf, rad inside; angles "
+           "shown in rad unless marked). Written by `smallpert analyze`."), "",
            "## Stability", "", summary["stability"], ""]
     for family, reason in analysis.omitted.items():
         out += [f"*{family.capitalize()}: {reason}.*", ""]
     for family, fam in analysis.families.items():
         out += [f"## {family.capitalize()} modes", "", fam.modes.to_markdown(),
-                f"Response windows chosen from the modes: short {fam.horizons.short:g} s "
+                (f"Response windows chosen from the modes: short {fam.horizons.short:g} s "
                 f"({', '.join(fam.horizons.short_modes)}), long {fam.horizons.long:g} s "
-                f"({', '.join(fam.horizons.long_modes)}).", "",
-                "Mode shapes (magnitude∠phase, each state's unit per unit of the reference "
-                "state):", "", _shapes(fam.modes), ""]
+                f"({', '.join(fam.horizons.long_modes)})"
+                + (f"; both capped at ten doubling times of the divergent "
+                   f"{fam.horizons.limited_by}, which dominates any longer linear response."
+                   if fam.horizons.limited_by else ".")), "",
+                ("Mode shapes (magnitude∠phase, each state's unit per unit of the reference "
+                "state):"), "", _shapes(fam.modes), ""]
         neutral = [m.name for m in fam.extended_modes if m.status == "neutral"]
         if neutral:
-            out += [f"With the position/heading states included ({', '.join(fam.extended.states)})"
-                    f", the extra modes are neutral: {', '.join(neutral)}.", ""]
+            out += [(f"With the position/heading states included ({', '.join(fam.extended.states)})"
+                    f", the extra modes are neutral: {', '.join(neutral)}."), ""]
     rows = summary["published_comparison"]
     if rows:
         out += ["## Computed beside CR-2144 (published)", "",
@@ -74,11 +77,11 @@ def markdown_report(analysis, summary: dict) -> str:
                 f"| {r['trust']} |" for r in rows]
         out += ["", summary["published_note"], ""]
     out += ["## Transfer functions", "",
-            "Factored as CR-2144 prints them: gain K (leading numerator coefficient over a "
+            ("Factored as CR-2144 prints them: gain K (leading numerator coefficient over a "
             "monic denominator), real factors (s + 1/T) as 1/T, quadratics "
             "(s² + 2ζω·s + ω²) as ζ, ω (rad/s). Poles are eigenvalues, zeros transmission "
             "zeros. Checks: poles = eig(M⁻¹A), DC gain = −C·A⁻¹·B + D where finite, "
-            "factored G(jω) = state-space G(jω) to 1e-9 relative (worst error shown).", "",
+            "factored G(jω) = state-space G(jω) to 1e-9 relative (worst error shown)."), "",
             "| channel | unit | K | numerator | denominator | DC gain | checks |",
             "|---|---|---|---|---|---|---|"]
     for fam in analysis.families.values():
@@ -86,8 +89,8 @@ def markdown_report(analysis, summary: dict) -> str:
     out += ["", f"All consistency checks pass: {'yes' if summary['all_checks_pass'] else 'NO'}.",
             ""]
     out += ["## Residues of the seed report's channels", "",
-            "Partial fractions r/(s − p) in MATLAB `residue` layout, from the eigenvalue "
-            "poles (internal units).", ""]
+            ("Partial fractions r/(s − p) in MATLAB `residue` layout, from the eigenvalue "
+            "poles (internal units)."), ""]
     for family in analysis.families:
         for entry in summary[family]["residues"]:
             terms = "; ".join(f"p = {_complex(p)}: r = {_complex(r)}"

@@ -4,7 +4,9 @@ Two windows per model: a short one that resolves the fast modes (short period; r
 Dutch roll) and a long one that covers the slow ones (phugoid; spiral). Each mode's
 characteristic time is max(1/|σ|, period); a root with |σ| below 1e-5 of the largest |λ|
 and no oscillation is marginal and sets no horizon (the seed's 10⁶-second plots came from
-a −1.3e-6 1/s root). The characteristic times are split at their largest ratio gap.
+a −1.3e-6 1/s root). The characteristic times are split at their largest ratio gap. A
+divergent mode caps both windows at ten of its doubling times (growth ×1000): beyond that
+the linear response is that mode alone (the bare F-104A's Dutch roll hides its spiral).
 
 Responses are exact for piecewise-constant input: the model is discretized once with the
 matrix exponential of the augmented matrix [[Ã, b̃], [0, 0]] (Van Loan, IEEE TAC 23, 1978).
@@ -25,16 +27,21 @@ FloatArray = npt.NDArray[np.float64]
 MARGINAL_FRACTION = 1e-5
 HORIZON_FACTOR = 4.0  # characteristic times per window: e^-4 ≈ 2% of an envelope left
 MINIMUM_GAP = 5.0  # a ratio of characteristic times below this keeps one cluster
+DOUBLINGS = 10  # a divergent mode may grow 2^10 ≈ 1000 times within a window
 
 
 @dataclass(frozen=True)
 class Horizons:
-    """Short and long response windows (s) and the modes that set them."""
+    """Short and long response windows (s), the modes that set them, and any cap.
+
+    ``limited_by`` names the divergent mode whose doubling time capped a window, if any.
+    """
 
     short: float
     long: float
     short_modes: tuple[str, ...]
     long_modes: tuple[str, ...]
+    limited_by: str | None = None
 
 
 @dataclass(frozen=True)
@@ -111,8 +118,16 @@ def choose_horizons(modes: ModeSet) -> Horizons:
     fast, slow = times[:split], times[split:] or times[:split]
     short = nice_ceiling(HORIZON_FACTOR * fast[-1][0])
     long = nice_ceiling(HORIZON_FACTOR * slow[-1][0])
+    limited_by = None
+    growth = max(((z.real, m.name) for m in modes for z in m.eigenvalues
+                  if m.status == "divergent"), default=None)
+    if growth is not None:
+        cap = nice_ceiling(DOUBLINGS * math.log(2) / growth[0])
+        if cap < long:
+            limited_by = growth[1]
+        short, long = min(short, cap), min(long, cap)
     return Horizons(short, long, tuple(dict.fromkeys(n for _, n in fast)),
-                    tuple(dict.fromkeys(n for _, n in slow)))
+                    tuple(dict.fromkeys(n for _, n in slow)), limited_by)
 
 
 def _discretize(a_tilde: FloatArray, b_tilde: FloatArray, dt: float

@@ -63,7 +63,7 @@ def lateral() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def lateral_extended() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(M, A, B) with ψ̇ = r / cos θ0 appended (Euler-angle kinematics linearised at φ = 0)."""
-    M4, A4, B4 = lateral()
+    _M4, A4, B4 = lateral()
     M = np.eye(5)
     A = np.zeros((5, 5))
     A[:4, :4] = A4

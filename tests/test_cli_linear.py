@@ -15,7 +15,8 @@ MODE_KEYS = {"name", "eigenvalues", "natural_frequency", "damping_ratio", "time_
 
 
 def _run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "analysis.cli", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "analysis.cli", *args], check=False,
+                          capture_output=True,
                           text=True)
 
 

@@ -6,10 +6,10 @@ import math
 import subprocess
 import sys
 
+import f104a_fc1_equations as fc1
 import numpy as np
 import pytest
 
-import f104a_fc1_equations as fc1
 from analysis.modes import identify_modes
 
 
@@ -82,7 +82,7 @@ def test_naming_survives_shuffled_state_order(seed):
 def test_split_phugoid_faster_than_the_short_period():
     # Xu = −3 1/s (heavy speed damping) splits the phugoid into two real roots, one of them
     # (≈ −3) faster than the short period (|λ| ≈ 1.5): ordering by frequency would misname it.
-    M, A, _ = fc1.longitudinal()
+    _M, A, _ = fc1.longitudinal()
     A = A.copy()
     A[0, 0] = -3.0
     modes = _longitudinal(A)
@@ -153,3 +153,12 @@ def test_modes_module_imports_numpy_only():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip()
     assert out == "[]"
+
+
+def test_mode_table_reprs_for_notebooks():
+    modes = _lateral()
+    html = modes._repr_html_()
+    assert html.count("<tr>") == 1 + len(modes)  # header + one row per mode
+    assert "rad/s" in html and "divergent" in html and "convergent" in html
+    markdown = modes.to_markdown()
+    assert "| dutch roll | 0.0720" in markdown and "± 2.094j | 2.096 | -0.0344 |" in markdown

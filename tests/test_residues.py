@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
+import f104a_fc1_equations as fc1
 import numpy as np
 import pytest
 import scipy.signal
 
-import f104a_fc1_equations as fc1
 from analysis.residues import residue, residue_of
 from analysis.transfer import factor_channel
 
@@ -21,7 +21,7 @@ def test_matlab_documentation_example():
 
 def test_repeated_pole_in_ascending_powers():
     # (s² + 1)/(s − 1)³ = 1/(s−1) + 2/(s−1)² + 2/(s−1)³ (Taylor expansion of s² + 1 at 1).
-    r, p, k = residue(np.array([1.0, 0.0, 1.0]), np.poly([1.0, 1.0, 1.0]))
+    r, p, _k = residue(np.array([1.0, 0.0, 1.0]), np.poly([1.0, 1.0, 1.0]))
     np.testing.assert_allclose(r.real, [1.0, 2.0, 2.0], rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(p.real, [1.0, 1.0, 1.0], rtol=1e-9)
 
@@ -70,7 +70,7 @@ def test_pole_at_origin_of_heading_channel():
     g = factor_channel(M, A, B[:, 0], np.eye(5)[4], 0.0)
     fractions = residue_of(g)
     at_origin = [r for r, p in zip(fractions.r, fractions.p) if abs(p) < 1e-12]
-    M4, A4, B4 = fc1.lateral()
+    _M4, A4, B4 = fc1.lateral()
     r_dc = -np.eye(4)[2] @ np.linalg.solve(A4, B4[:, 0])
     assert len(at_origin) == 1
     assert at_origin[0].real == pytest.approx(r_dc / np.cos(fc1.THETA0), rel=1e-9)

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import math
 
+import f104a_fc1_equations as fc1
 import numpy as np
 import pytest
 from scipy.linalg import expm
 
-import f104a_fc1_equations as fc1
 from analysis.modes import identify_modes
 from analysis.responses import (
     characteristic_times,
@@ -71,11 +71,22 @@ def test_fc1_horizons_resolve_fast_modes_and_cover_slow_ones():
     assert 3 * short.period <= horizons.short < phugoid.period
     assert horizons.long >= 4 * phugoid.period
     assert horizons.short_modes == ("short period",) and horizons.long_modes == ("phugoid",)
-    M, A, _ = fc1.lateral()
-    lateral = choose_horizons(identify_modes(M, A, fc1.LATERAL_STATES, fc1.V))
-    spiral_time = 1 / 0.000815  # 1/|σ| of the FC1 spiral root (CR-2144 order: 1/0.000594)
-    assert lateral.long >= 3 * spiral_time and lateral.long <= 10 * spiral_time
-    assert lateral.short <= 100.0
+
+def test_a_divergent_mode_caps_the_windows():
+    # FC1's Dutch roll doubles every ~9.6 s: a window sized for the spiral (~5000 s) would
+    # plot 1e156 degrees. Both windows stop within ten doublings (growth ≤ ~1000×).
+    M, A, B = fc1.lateral()
+    modes = identify_modes(M, A, fc1.LATERAL_STATES, fc1.V)
+    horizons = choose_horizons(modes)
+    doubling = modes["dutch roll"].time_to_double
+    assert horizons.limited_by == "dutch roll"
+    assert horizons.long <= 2 * 10 * doubling and horizons.short <= horizons.long
+    model = _model(M, A, B, fc1.LATERAL_STATES, fc1.LATERAL_INPUTS)
+    response = step_response(model, "delta_r", horizons.long, amplitude=math.radians(1))
+    assert np.max(np.abs(response.outputs["beta"])) < math.radians(1) * 2 ** 12
+    # A stable set is not capped: the longitudinal windows are set by the phugoid alone.
+    M, A, _ = fc1.longitudinal()
+    assert choose_horizons(identify_modes(M, A, fc1.LONGITUDINAL_STATES, fc1.V)).limited_by is None
 
 
 def test_a_marginal_pole_does_not_set_the_horizon():
@@ -122,7 +133,7 @@ def test_bode_and_pole_zero_axes_carry_units():
     assert labels == ["|θ/δe| (dB re 1 deg/deg)", "phase (deg)"]
     assert all(a.get_xlabel() in ("", "frequency (rad/s)") for a in bode.axes)
     pz = pole_zero_figure({"longitudinal": [g]})
-    assert pz.axes[0].get_xlabel() == "real part (1/s)"
+    assert pz.axes[0].get_xlabel().startswith("real part (1/s)")
     assert pz.axes[0].get_ylabel() == "imaginary part (rad/s)"
     # The plotted magnitude is 20·log10|G(jω)| with rad/rad = deg/deg, and tends to the
     # DC gain well below the phugoid (independent: the factored DC gain).

@@ -6,10 +6,10 @@ import math
 import subprocess
 import sys
 
+import f104a_fc1_equations as fc1
 import numpy as np
 import pytest
 
-import f104a_fc1_equations as fc1
 from analysis.aircraft import load_aircraft
 from analysis.errors import SmallpertError
 from analysis.modes import identify_modes
@@ -82,7 +82,7 @@ def test_statespace_has_named_signals_and_the_same_poles(fc1_condition):
     assert sys_lon.output_labels == ["u", "w", "q", "theta", "alpha", "gamma", "V"]
     sys_lat = lateral_model(fc1_condition, extended=True)
     assert "psi" in sys_lat.state_labels and "psi" in sys_lat.output_labels
-    M, A, _ = fc1.lateral()
+    _M, A, _ = fc1.lateral()
     expected = np.sort_complex(np.linalg.eigvals(A))
     poles = np.sort_complex(lateral_model(fc1_condition).poles())
     np.testing.assert_allclose(poles, expected, rtol=1e-9, atol=1e-12)

@@ -5,11 +5,11 @@ from __future__ import annotations
 import json
 import math
 
+import f104a_fc1_equations as fc1
 import mpmath
 import numpy as np
 import pytest
 
-import f104a_fc1_equations as fc1
 from analysis.transfer import (
     Factor,
     FactoredTransferFunction,
