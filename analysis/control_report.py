@@ -21,11 +21,10 @@ import control as ct
 import numpy as np
 
 from analysis.channels import ACTUATOR_LAGS, CHANNELS, DEG, get_channel
-from analysis.design import (DUTCH_ROLL_DAMPING, GAIN_MARGIN_DB, PHASE_MARGIN_DEG,
-                             design_channel)
+from analysis.design import DUTCH_ROLL_DAMPING, GAIN_MARGIN_DB, PHASE_MARGIN_DEG, design_channel
 from analysis.loop_metrics import LoopEvaluation, evaluate_loop
 from analysis.loops import Gains, build_loop, select_states
-from analysis.lqr import LQR_LOOPS, LQR_SETS, build_lqr_loop, design_lqr, get_lqr_set
+from analysis.lqr import LQR_LOOPS, build_lqr_loop, design_lqr, get_lqr_set
 
 LOOP_NAMES: tuple[str, ...] = tuple(c.name for c in CHANNELS) + tuple(l.name for l in LQR_LOOPS)
 SPIRAL_REGION = 0.1  # rad/s: poles this close to the origin are the spiral's neighbourhood
@@ -201,9 +200,9 @@ def stabilization_statement(rows: Sequence[Mapping[str, Any]]) -> str:
     """One paragraph naming the loop that stabilises each divergent bare-airframe mode."""
     bare, *subsets = rows
     single = [r for r in subsets if r["loops"].endswith(" only")]
-    parts = [f"Bare airframe: Dutch roll ζ = {bare['dutch_roll_damping']:.4f} "
+    parts = [(f"Bare airframe: Dutch roll ζ = {bare['dutch_roll_damping']:.4f} "
              f"({'stable' if bare['dutch_roll_stable'] else 'divergent'}), spiral "
-             f"{'stable' if bare['spiral_stable'] else 'divergent'}."]
+             f"{'stable' if bare['spiral_stable'] else 'divergent'}.")]
     for r in single:
         name = r["loops"].removesuffix(" only")
         parts.append(f"With `{name}` alone: Dutch roll ζ = {r['dutch_roll_damping']:.3f} "
@@ -308,9 +307,9 @@ def render_markdown(report: Mapping[str, Any]) -> str:
     """Return the Markdown report from the JSON record built by :func:`build_report`."""
     lines = [f"# Closed-loop control: {report['aircraft']} {report['condition']}", "",
              report["method"], "",
-             "| loop | family | stable | GM (dB) | lower GM (dB) | PM (deg) | delay margin (s) "
+             ("| loop | family | stable | GM (dB) | lower GM (dB) | PM (deg) | delay margin (s) "
              "| rise (s) | settling (s) | overshoot (%) | e_ss command | e_ss disturbance "
-             "| margins met |",
+             "| margins met |"),
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in report["loops"].items():
         unit, scale = DISPLAY[r["output"]]
@@ -326,8 +325,8 @@ def render_markdown(report: Mapping[str, Any]) -> str:
     if report.get("stabilization"):
         lines += ["", "## Which loop stabilises the divergent Dutch roll and spiral", "",
                   report["stabilization_statement"], "",
-                  "| loops closed | Dutch-roll pole (1/s) | ζ | spiral neighbourhood poles "
-                  "(|s| < 0.1) | all stable |", "|---|---|---|---|---|"]
+                  ("| loops closed | Dutch-roll pole (1/s) | ζ | spiral neighbourhood poles "
+                  "(|s| < 0.1) | all stable |"), "|---|---|---|---|---|"]
         for row in report["stabilization"]:
             slow = ", ".join(_pole_text(p) for p in row["slow_poles"]) or "none"
             lines.append(f"| {row['loops']} | {_pole_text(row['dutch_roll_pole'])} "
@@ -336,8 +335,8 @@ def render_markdown(report: Mapping[str, Any]) -> str:
     lqr = [(n, r) for n, r in report["loops"].items() if r["family"] == "lqr"]
     if lqr:
         lines += ["", "## LQR beside the single loops", "",
-                  "| LQR loop | single loop | settling (s) LQR / single | overshoot (%) "
-                  "| PM (deg) | disturbance peak |", "|---|---|---|---|---|---|"]
+                  ("| LQR loop | single loop | settling (s) LQR / single | overshoot (%) "
+                  "| PM (deg) | disturbance peak |"), "|---|---|---|---|---|---|"]
         for name, r in lqr:
             other = report["loops"].get(r["compare_with"] or "")
             if other is None:
@@ -352,8 +351,8 @@ def render_markdown(report: Mapping[str, Any]) -> str:
     for name, r in report["loops"].items():
         lines += [f"### {name}: {r['title']}", "",
                   f"Gains: `{json.dumps(r['gains'])}`", "",
-                  "| break point | GM (dB) | lower GM (dB) | PM (deg) | delay margin (s) "
-                  "| gain crossover (rad/s) |", "|---|---|---|---|---|---|"]
+                  ("| break point | GM (dB) | lower GM (dB) | PM (deg) | delay margin (s) "
+                  "| gain crossover (rad/s) |"), "|---|---|---|---|---|---|"]
         for point, m in r["margins_per_loop"].items():
             lines.append(f"| {point} | {_fmt(m['gain_margin_db'])} "
                          f"| {_fmt(m['lower_gain_margin_db'], none='none')} | {_fmt(m['phase_margin_deg'])} "

@@ -6,14 +6,20 @@ import warnings
 
 import numpy as np
 import pytest
+from control_fixtures import fc1_loops, fc1_models, lateral_plant
 
 from analysis.channels import ACTUATOR_LAGS, get_channel
 from analysis.control_report import LOOP_NAMES, lateral_stabilization, stabilization_statement
-from analysis.design import (DUTCH_ROLL_DAMPING, GAIN_MARGIN_DB, PHASE_MARGIN_DEG,
-                             _loop_models, design_channel, sweep_margins, time_weighted_ise)
-from analysis.loop_metrics import loop_margins
+from analysis.design import (
+    DUTCH_ROLL_DAMPING,
+    GAIN_MARGIN_DB,
+    PHASE_MARGIN_DEG,
+    _loop_models,
+    design_channel,
+    sweep_margins,
+    time_weighted_ise,
+)
 from analysis.loops import Gains, build_loop, select_states
-from control_fixtures import fc1_loops, fc1_models, lateral_plant
 
 ARCHITECTURE = ("pitch_hold", "speed_hold", "roll_hold", "heading_hold")
 
@@ -117,7 +123,7 @@ def test_fast_sweep_margins_agree_with_reported_margins():
     # The optimizer's grid estimate (700 points) against loop_margins: 0.3° / 0.1 dB.
     loop = fc1_loops()["roll_hold"]
     g = loop.opened["roll"]
-    upper, lower, pm = sweep_margins(g.A, g.B, -g.C, -g.D)
+    upper, _lower, pm = sweep_margins(g.A, g.B, -g.C, -g.D)
     m = loop.evaluation.margins["roll"]
     assert pm == pytest.approx(m.phase_margin_deg, abs=0.3)
     assert upper == pytest.approx(m.gain_margin_db, abs=0.1)

@@ -4,12 +4,18 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from control_fixtures import fc1_loops, fc1_models, lateral_plant, longitudinal_plant
 
 from analysis.control_report import LOOP_NAMES
 from analysis.loop_metrics import dc_gain, simulated_final_value
-from analysis.loops import Feedback, Gains, build_loop, pid_controller, select_states, \
-    washout_controller
-from control_fixtures import fc1_loops, fc1_models, lateral_plant, longitudinal_plant
+from analysis.loops import (
+    Feedback,
+    Gains,
+    build_loop,
+    pid_controller,
+    select_states,
+    washout_controller,
+)
 
 
 def test_hand_typed_plants_match_the_project_models():

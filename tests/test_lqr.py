@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.linalg
+from control_fixtures import fc1_loops, fc1_models
 
 from analysis.loop_metrics import dc_gain, simulated_final_value
 from analysis.lqr import LQR_SETS, build_lqr_loop, design_lqr, design_model
-from control_fixtures import fc1_loops, fc1_models
 
 SETS = [s.name for s in LQR_SETS]
 
