@@ -72,11 +72,11 @@ def _pyplot():
 
 
 def _plain_log_ticks(axis) -> None:
-    """Label a log axis 0.001, 0.1, 10 rather than with mathtext powers (slow to lay out)."""
-    from matplotlib.ticker import FuncFormatter, NullFormatter
+    """Label a log axis 0.001, 0.1, 10 without minor ticks or mathtext (both slow to draw)."""
+    from matplotlib.ticker import FuncFormatter, NullLocator
 
     axis.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
-    axis.xaxis.set_minor_formatter(NullFormatter())
+    axis.xaxis.set_minor_locator(NullLocator())
 
 
 def step_figure(panels: list[tuple[object, str, str, str]], horizons: dict[str, Horizons],
