@@ -118,7 +118,7 @@ CHANNELS: tuple[Channel, ...] = (
             family="architecture"),
     Channel("heading_hold", "heading hold through a bank command to the roll-attitude hold",
             "lateral", LATERAL_HEADING_STATES, (YAW_DAMPER, ROLL, HEADING), "psi", "delta_a",
-            horizon=60.0, family="architecture"),
+            horizon=120.0, family="architecture"),
 )
 
 CHANNEL_NAMES: tuple[str, ...] = tuple(c.name for c in CHANNELS)

@@ -276,7 +276,8 @@ def write_figures(loops: Sequence[DesignedLoop], out_dir: Path) -> list[str]:
             ax.set_title(f"{loop.name}\ncommand {loop.command_step * scale:g} {unit}, "
                          f"disturbance {loop.disturbance_step * dscale:g} {dunit}", fontsize=8)
             ax.set_xlabel("time (s)")
-            ax.set_ylabel(f"{loop.output} ({unit})")
+            what = f"error in {loop.output}" if filename.startswith("figure4") else loop.output
+            ax.set_ylabel(f"{what} ({unit})")
             ax.grid(True, alpha=0.3)
             if len(curves) > 1:
                 ax.legend(fontsize=7)
@@ -298,6 +299,11 @@ def _fmt(x: float | None, scale: float = 1.0, digits: int = 3, none: str = "∞"
     return f"{x * scale:.{digits}g}"
 
 
+def _small(x: float) -> str:
+    """Steady-state errors: rounding-level values (< 1e-12) print as 0."""
+    return "0" if abs(x) < 1e-12 else f"{x:.2g}"
+
+
 def _pole_text(p: Sequence[float]) -> str:
     re, im = p
     return f"{re:.4g}" if abs(im) < 1e-12 else f"{re:.4g} ± {abs(im):.4g}j"
@@ -317,11 +323,18 @@ def render_markdown(report: Mapping[str, Any]) -> str:
             f"| {name} | {r['family']} | {'yes' if r['closed_loop_stable'] else '**no**'} "
             f"| {_fmt(r['gain_margin_db'])} | {_fmt(r['lower_gain_margin_db'], none='none')} "
             f"| {_fmt(r['phase_margin_deg'])} | {_fmt(r['delay_margin_s'])} "
-            f"| {_fmt(r['rise_time_s'])} | {_fmt(r['settling_time_s'])} "
+            f"| {_fmt(r['rise_time_s'])} | {_fmt(r['settling_time_s'], none='> horizon')} "
             f"| {_fmt(r['overshoot_percent'])} "
-            f"| {r['steady_state_error_command'] * scale:.2g} {unit} "
-            f"| {r['steady_state_error_disturbance'] * scale:.2g} {unit} "
+            f"| {_small(r['steady_state_error_command'] * scale)} {unit} "
+            f"| {_small(r['steady_state_error_disturbance'] * scale)} {unit} "
             f"| {'yes' if r['meets_margin_requirements'] else '**no**'} |")
+    short = [n for n, r in report["loops"].items()
+             if r["closed_loop_stable"] and not r["meets_margin_requirements"]]
+    if short:
+        lines += ["", (f"Stable but short of the margin requirements: {', '.join(short)}: the "
+                       "design found no PID gains for that output and surface that meet "
+                       f"GM ≥ {GAIN_MARGIN_DB:g} dB and PM ≥ {PHASE_MARGIN_DEG:g}° "
+                       "(see their margins below).")]
     if report.get("stabilization"):
         lines += ["", "## Which loop stabilises the divergent Dutch roll and spiral", "",
                   report["stabilization_statement"], "",
