@@ -67,6 +67,14 @@ def design_loops(models: Mapping[str, ct.StateSpace],
     ``models`` maps ``"longitudinal"`` and ``"lateral"`` (extended) to StateSpace plants;
     a missing family makes its loops unavailable (KeyError). Channels that share the same
     feedback structure are designed once.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import longitudinal_model
+    >>> models = {"longitudinal": longitudinal_model(load_aircraft("f104a").condition("FC1"))}
+    >>> [loop.name for loop in design_loops(models, ["theta_elevator"])]
+    ['theta_elevator']
     """
     names = list(LOOP_NAMES if names is None else names)
     loops, cache = [], {}
@@ -130,7 +138,16 @@ def _finite(x: float) -> float | None:
 
 
 def loop_record(loop: DesignedLoop) -> dict[str, Any]:
-    """Return the JSON record of one evaluated loop (plant units; ``null`` = no crossing)."""
+    """Return the JSON record of one evaluated loop (plant units; ``null`` = no crossing).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import longitudinal_model
+    >>> models = {"longitudinal": longitudinal_model(load_aircraft("f104a").condition("FC1"))}
+    >>> loop_record(design_loops(models, ["theta_elevator"])[0])["closed_loop_stable"]
+    True
+    """
     ev = loop.evaluation
     margins = ev.margins.values()
     gm = min(m.gain_margin_db for m in margins)
@@ -171,6 +188,17 @@ def lateral_stabilization(plant: ct.StateSpace, gains: Mapping[str, Gains]
     The roll-attitude hold with yaw damper is closed in every subset of its loops; the
     Dutch-roll pole is the closed-loop pole nearest the bare one, and the spiral counts as
     stabilised when every pole within 0.1 rad/s of the origin is in the left half plane.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.design import design_channel
+    >>> from analysis.statespace import lateral_model
+    >>> plant = lateral_model(load_aircraft("f104a").condition("FC1"), extended=True)
+    >>> rows = lateral_stabilization(plant, design_channel(plant, get_channel("roll_hold")))
+    >>> [(r["loops"], r["spiral_stable"]) for r in rows]  # doctest: +NORMALIZE_WHITESPACE
+    [('bare airframe', False), ('yaw_damper only', False), ('roll only', True),
+     ('yaw_damper + roll', True)]
     """
     channel = get_channel("roll_hold")
     reduced = select_states(plant, channel.states)
@@ -197,7 +225,18 @@ def lateral_stabilization(plant: ct.StateSpace, gains: Mapping[str, Gains]
 
 
 def stabilization_statement(rows: Sequence[Mapping[str, Any]]) -> str:
-    """One paragraph naming the loop that stabilises each divergent bare-airframe mode."""
+    """One paragraph naming the loop that stabilises each divergent bare-airframe mode.
+
+    Examples
+    --------
+    >>> row = {"dutch_roll_damping": -0.03, "dutch_roll_stable": False, "spiral_stable": False,
+    ...        "all_stable": False}
+    >>> rows = [row | {"loops": "bare airframe"},
+    ...         row | {"loops": "roll only", "spiral_stable": True},
+    ...         row | {"loops": "roll", "all_stable": True}]
+    >>> "the spiral by `roll`" in stabilization_statement(rows)
+    True
+    """
     bare, *subsets = rows
     single = [r for r in subsets if r["loops"].endswith(" only")]
     parts = [(f"Bare airframe: Dutch roll ζ = {bare['dutch_roll_damping']:.4f} "
@@ -219,7 +258,16 @@ def stabilization_statement(rows: Sequence[Mapping[str, Any]]) -> str:
 
 
 def write_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same directory."""
+    """Write ``data`` to ``path`` through a temporary file in the same directory.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     write_atomic(Path(d) / "x.txt", b"ok")
+    ...     sorted(p.name for p in Path(d).iterdir())
+    ['x.txt']
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
@@ -247,7 +295,18 @@ def _responses(loop: DesignedLoop) -> dict[str, tuple[np.ndarray, np.ndarray]]:
 
 
 def write_figures(loops: Sequence[DesignedLoop], out_dir: Path) -> list[str]:
-    """Write Figures 2–4 as PNG files (atomically) and return their file names."""
+    """Write Figures 2–4 as PNG files (atomically) and return their file names.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import longitudinal_model
+    >>> models = {"longitudinal": longitudinal_model(load_aircraft("f104a").condition("FC1"))}
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     write_figures(design_loops(models, ["theta_elevator"]), Path(d))
+    ['figure2_command.png', 'figure3_disturbance.png', 'figure4_error.png']
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -310,7 +369,17 @@ def _pole_text(p: Sequence[float]) -> str:
 
 
 def render_markdown(report: Mapping[str, Any]) -> str:
-    """Return the Markdown report from the JSON record built by :func:`build_report`."""
+    """Return the Markdown report from the JSON record built by :func:`build_report`.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import longitudinal_model
+    >>> models = {"longitudinal": longitudinal_model(load_aircraft("f104a").condition("FC1"))}
+    >>> report, _ = build_report(models, ["theta_elevator"], aircraft="F-104A", condition="FC1")
+    >>> render_markdown(report).splitlines()[0]
+    '# Closed-loop control: F-104A FC1'
+    """
     lines = [f"# Closed-loop control: {report['aircraft']} {report['condition']}", "",
              report["method"], "",
              ("| loop | family | stable | GM (dB) | lower GM (dB) | PM (deg) | delay margin (s) "
@@ -394,7 +463,18 @@ METHOD = (
 
 def build_report(models: Mapping[str, ct.StateSpace], names: Sequence[str] | None, *,
                  aircraft: str, condition: str) -> tuple[dict[str, Any], list[DesignedLoop]]:
-    """Design and evaluate the loops; return the JSON-ready report and the loops."""
+    """Design and evaluate the loops; return the JSON-ready report and the loops.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import longitudinal_model
+    >>> models = {"longitudinal": longitudinal_model(load_aircraft("f104a").condition("FC1"))}
+    >>> report, loops = build_report(models, ["theta_elevator"], aircraft="F-104A",
+    ...                              condition="FC1")
+    >>> report["loops"]["theta_elevator"]["steady_state_error_command"] == 0.0
+    True
+    """
     loops = design_loops(models, names)
     records = {}
     for loop in loops:
@@ -415,7 +495,21 @@ def build_report(models: Mapping[str, ct.StateSpace], names: Sequence[str] | Non
 
 
 def write_report(report: dict[str, Any], loops: Sequence[DesignedLoop], out_dir: Path) -> None:
-    """Write control.md, control.json and the three figures into ``out_dir``, atomically."""
+    """Write control.md, control.json and the three figures into ``out_dir``, atomically.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.statespace import longitudinal_model
+    >>> models = {"longitudinal": longitudinal_model(load_aircraft("f104a").condition("FC1"))}
+    >>> report, loops = build_report(models, ["theta_elevator"], aircraft="F-104A",
+    ...                              condition="FC1")
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     write_report(report, loops, Path(d))
+    ...     sorted(p.name for p in Path(d).iterdir())[:2]
+    ['control.json', 'control.md']
+    """
     report["figures"] = write_figures(loops, out_dir)
     write_atomic(out_dir / "control.json", json.dumps(report, indent=2).encode())
     write_atomic(out_dir / "control.md", render_markdown(report).encode())

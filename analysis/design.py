@@ -238,7 +238,7 @@ def _grid_starts(opened: AffineSystem, names: tuple[str, ...]) -> list[NDArray[n
     return starts
 
 
-def design_pid(plant: ct.StateSpace, channel: Channel, index: int,
+def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
                designed: Mapping[str, Gains]) -> Gains:
     """Return the ISTSE-optimal PID (or PI) gains of feedback ``index`` of ``channel``.
 
@@ -274,7 +274,7 @@ def _dutch_roll_damping(a: NDArray[np.float64], frequency: float) -> float:
     return float(-pole.real / abs(pole))
 
 
-def design_washout(plant: ct.StateSpace, channel: Channel, index: int,
+def _design_washout(plant: ct.StateSpace, channel: Channel, index: int,
                    designed: Mapping[str, Gains]) -> Gains:
     """Return the smallest washout gain that gives the Dutch roll damping ratio 0.3."""
     names = ("kp",)
@@ -325,6 +325,6 @@ def design_channel(plant: ct.StateSpace, channel: Channel) -> dict[str, Gains]:
     plant = select_states(plant, channel.states)
     designed: dict[str, Gains] = {}
     for index, f in enumerate(channel.feedbacks):
-        design = design_washout if f.law == "washout" else design_pid
+        design = _design_washout if f.law == "washout" else _design_pid
         designed[f.name] = design(plant, channel, index, designed)
     return designed
