@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import importlib
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -175,9 +176,11 @@ def to_statespace(model: LinearModel) -> Any:
     """
     import control
 
+    # python-control system names may not contain '.' (condition "M0.8"): keep [A-Za-z0-9_-].
+    name = re.sub(r"[^A-Za-z0-9_-]+", "_", model.name)
     return control.ss(model.state_matrix(), model.input_matrix(), model.C, model.D,
                       states=list(model.states), inputs=list(model.inputs),
-                      outputs=list(model.outputs), name=model.name.replace(" ", "_"))
+                      outputs=list(model.outputs), name=name)
 
 
 def longitudinal_model(condition: Any, *, extended: bool = False) -> Any:

@@ -93,6 +93,8 @@ def test_lateral_only_condition_says_what_is_missing():
     with pytest.raises(SmallpertError, match="M0.8"):
         longitudinal_system(condition)
     assert lateral_system(condition).states == ("beta", "p", "r", "phi")
+    # python-control refuses '.' in system names; the condition name "M0.8" has one.
+    assert "." not in lateral_model(condition).name
 
 
 def test_statespace_module_does_not_import_control():
