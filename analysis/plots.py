@@ -15,6 +15,7 @@ import math
 import os
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -33,15 +34,28 @@ STEP = {"rad": (math.radians(1.0), "1°"), "lbf": (1000.0, "1000 lbf")}
 
 
 def symbol(name: str) -> str:
-    """Return the display symbol of a signal name (``"delta_e"`` -> ``"δe"``)."""
+    """Return the display symbol of a signal name.
+
+    Examples
+    --------
+    >>> symbol("delta_e"), symbol("theta")
+    ('δe', 'θ')
+    """
     return SYMBOLS.get(name, name)
 
 
-def save_figure(figure, directory: Path | str, stem: str) -> list[Path]:
+def save_figure(figure: Any, directory: Path | str, stem: str) -> list[Path]:
     """Write ``figure`` as ``stem.png`` and ``stem.svg`` in ``directory``, atomically.
 
     Each file is written to a temporary file in the same directory, then moved into place
     with ``os.replace``, so a reader never sees a half-written figure.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from matplotlib.figure import Figure
+    >>> [p.suffix for p in save_figure(Figure(), tempfile.mkdtemp(), "empty")]
+    ['.png', '.svg']
     """
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
@@ -79,8 +93,8 @@ def _plain_log_ticks(axis) -> None:
     axis.xaxis.set_minor_locator(NullLocator())
 
 
-def step_figure(panels: list[tuple[object, str, str, str]], horizons: dict[str, Horizons],
-                window: str = "short"):
+def step_figure(panels: list[tuple[Any, str, str, str]], horizons: dict[str, Horizons],
+                window: str = "short") -> Any:
     """Return a 2×3 figure of open-loop step responses.
 
     Parameters
@@ -90,6 +104,17 @@ def step_figure(panels: list[tuple[object, str, str, str]], horizons: dict[str, 
     horizons : dict
         Family -> :class:`~analysis.responses.Horizons`.
     window : {"short", "long"}
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.report import SEED_CHANNELS, analyze_condition
+    >>> a = load_aircraft("f104a")
+    >>> fams = analyze_condition(a, a.condition()).families
+    >>> panels = [(fams[f].model_for(o), i, o, f) for f, i, o in SEED_CHANNELS]
+    >>> figure = step_figure(panels, {f: x.horizons for f, x in fams.items()})
+    >>> figure.axes[0].get_ylabel()
+    'θ (deg)'
     """
     plt = _pyplot()
     figure, axes = plt.subplots(2, 3, figsize=(13, 7))
@@ -114,8 +139,18 @@ def step_figure(panels: list[tuple[object, str, str, str]], horizons: dict[str, 
     return figure
 
 
-def pole_zero_figure(groups: dict[str, list[FactoredTransferFunction]]):
-    """Return a pole-zero map: one panel per family, poles ×, each channel's zeros ○."""
+def pole_zero_figure(groups: dict[str, list[FactoredTransferFunction]]) -> Any:
+    """Return a pole-zero map: one panel per family, poles ×, each channel's zeros ○.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from analysis.transfer import factor_channel
+    >>> g = factor_channel(np.eye(2), np.array([[0., 1.], [-4., -2.]]), np.array([0., 1.]),
+    ...                    np.array([1., 1.]), 0.0)
+    >>> pole_zero_figure({"demo": [g]}).axes[0].get_ylabel()
+    'imaginary part (rad/s)'
+    """
     plt = _pyplot()
     figure, axes = plt.subplots(1, len(groups), figsize=(6 * len(groups), 5), squeeze=False)
     figure.subplots_adjust(left=0.08, right=0.98, bottom=0.12, top=0.9, wspace=0.25)
@@ -141,8 +176,19 @@ def pole_zero_figure(groups: dict[str, list[FactoredTransferFunction]]):
     return figure
 
 
-def bode_figure(tfs: list[FactoredTransferFunction]):
-    """Return Bode plots (magnitude in dB of display units, phase in degrees) of ``tfs``."""
+def bode_figure(tfs: list[FactoredTransferFunction]) -> Any:
+    """Return Bode plots (magnitude in dB of display units, phase in degrees) of ``tfs``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from analysis.transfer import factor_channel
+    >>> g = factor_channel(np.eye(2), np.array([[0., 1.], [-4., -2.]]), np.array([0., 1.]),
+    ...                    np.array([1., 0.]), 0.0, input_name="delta_e", output_name="theta",
+    ...                    input_unit="rad", output_unit="rad")
+    >>> bode_figure([g]).axes[3].get_ylabel()  # row 2, column 1: the phase panel
+    'phase (deg)'
+    """
     plt = _pyplot()
     columns = 3
     rows = 2 * math.ceil(len(tfs) / columns)

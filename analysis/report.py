@@ -13,6 +13,7 @@ import os
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from analysis.modes import ModeSet, identify_modes
 from analysis.residues import residue_of
@@ -92,8 +93,16 @@ class ConditionAnalysis:
                    for c in cs)
 
 
-def analyze_family(family: str, condition) -> FamilyAnalysis:
-    """Build and analyse one family of a condition (SmallpertError if it lacks the data)."""
+def analyze_family(family: str, condition: Any) -> FamilyAnalysis:
+    """Build and analyse one family of a condition (SmallpertError if it lacks the data).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> fam = analyze_family("lateral", load_aircraft("f104a").condition())
+    >>> fam.modes.names(), len(fam.transfer_functions)
+    (('roll', 'dutch roll', 'spiral'), 10)
+    """
     build = longitudinal_system if family == "longitudinal" else lateral_system
     model, extended = build(condition), build(condition, extended=True)
     modes = identify_modes(model.M, model.A, model.states, model.airspeed)
@@ -111,7 +120,7 @@ def analyze_family(family: str, condition) -> FamilyAnalysis:
     return result
 
 
-def analyze_condition(aircraft, condition) -> ConditionAnalysis:
+def analyze_condition(aircraft: Any, condition: Any) -> ConditionAnalysis:
     """Analyse every family the condition has data for.
 
     Examples
@@ -133,8 +142,17 @@ def analyze_condition(aircraft, condition) -> ConditionAnalysis:
     return ConditionAnalysis(aircraft.name, key, condition.name, families, omitted)
 
 
-def published_comparison(analysis: ConditionAnalysis) -> list[dict]:
-    """Rows (mode, quantity, computed, published, trust) for the condition, if published."""
+def published_comparison(analysis: ConditionAnalysis) -> list[dict[str, Any]]:
+    """Rows (mode, quantity, computed, published, trust) for the condition, if published.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> a = load_aircraft("f104a")
+    >>> row = published_comparison(analyze_condition(a, a.condition()))[0]
+    >>> row["mode"], row["published"], round(row["computed"], 3)
+    ('roll', 1.86, 1.86)
+    """
     table = PUBLISHED.get((analysis.key, analysis.condition), {})
     rows = []
     for (mode_name, quantity), (value, trust) in table.items():
@@ -150,7 +168,15 @@ def published_comparison(analysis: ConditionAnalysis) -> list[dict]:
 
 
 def divergence_statement(analysis: ConditionAnalysis) -> str:
-    """One sentence on stability, built from the mode statuses (never assumed)."""
+    """One sentence on stability, built from the mode statuses (never assumed).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> a = load_aircraft("f104a")
+    >>> divergence_statement(analyze_condition(a, a.condition()))[:40]
+    'The bare F-104A Starfighter is not fully'
+    """
     divergent = [(display_name(m.name), m.time_to_double) for fam in analysis.families.values()
                  for m in fam.modes if m.status == "divergent"]
     computed = " and ".join(analysis.families) or "no"
@@ -165,12 +191,26 @@ def divergence_statement(analysis: ConditionAnalysis) -> str:
 
 
 def display_name(mode_name: str) -> str:
-    """Mode name for prose ("dutch roll" -> "Dutch roll")."""
+    """Mode name for prose.
+
+    Examples
+    --------
+    >>> display_name("dutch roll")
+    'Dutch roll'
+    """
     return mode_name.replace("dutch", "Dutch")
 
 
 def summary_dict(analysis: ConditionAnalysis, figures: list[str]) -> dict:
-    """Return the JSON summary."""
+    """Return the JSON summary (modes, horizons, transfer functions with checks, residues).
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> a = load_aircraft("f104a")
+    >>> summary_dict(analyze_condition(a, a.condition()), [])["all_checks_pass"]
+    True
+    """
     families = {}
     for name, fam in analysis.families.items():
         seed = [(f, i, o) for f, i, o in SEED_CHANNELS + RATE_CHANNELS if f == name]
@@ -207,7 +247,16 @@ def _residue_dict(g: FactoredTransferFunction) -> dict:
 
 
 def write_text_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same directory."""
+    """Write ``text`` to ``path`` through a temporary file in the same directory.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> target = Path(tempfile.mkdtemp()) / "note.md"
+    >>> write_text_atomic(target, "hello")
+    >>> target.read_text()
+    'hello'
+    """
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
     try:
         with os.fdopen(handle, "w", encoding="utf-8") as stream:
@@ -246,7 +295,17 @@ def write_report(analysis: ConditionAnalysis, directory: Path | str, *,
 
 
 def write_figures(analysis: ConditionAnalysis, directory: Path) -> list[Path]:
-    """Write Figure 1 (two windows), the pole-zero map and the Bode plots."""
+    """Write Figure 1 (two windows), the pole-zero map and the Bode plots (PNG and SVG).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from analysis.aircraft import load_aircraft
+    >>> a = load_aircraft("f104a")
+    >>> paths = write_figures(analyze_condition(a, a.condition()), Path(tempfile.mkdtemp()))
+    >>> len(paths)
+    8
+    """
     import matplotlib.pyplot as plt
 
     from analysis.plots import bode_figure, pole_zero_figure, save_figure, step_figure

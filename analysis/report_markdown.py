@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from analysis.modes import ModeSet
 from analysis.transfer import FactoredTransferFunction
@@ -47,8 +48,18 @@ def _shapes(modes: ModeSet) -> str:
     return "\n".join(lines)
 
 
-def markdown_report(analysis, summary: dict) -> str:
-    """Return report.md: stability, modes beside CR-2144, mode shapes, transfer functions."""
+def markdown_report(analysis: Any, summary: dict[str, Any]) -> str:
+    """Return report.md: stability, modes beside CR-2144, mode shapes, transfer functions.
+
+    Examples
+    --------
+    >>> from analysis.aircraft import load_aircraft
+    >>> from analysis.report import analyze_condition, summary_dict
+    >>> a = load_aircraft("f104a")
+    >>> analysis = analyze_condition(a, a.condition())
+    >>> markdown_report(analysis, summary_dict(analysis, [])).splitlines()[0]
+    '# Linear analysis: F-104A Starfighter, condition FC1'
+    """
     out = [f"# Linear analysis: {analysis.aircraft}, condition {analysis.condition}", "",
            ("Small-perturbation models in body axes (ft, slug, s, lbf, rad inside; angles "
            "shown in rad unless marked). Written by `smallpert analyze`."), "",

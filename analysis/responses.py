@@ -21,6 +21,7 @@ import numpy as np
 import numpy.typing as npt
 
 from analysis.modes import ModeSet
+from analysis.statespace import LinearModel
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -141,7 +142,7 @@ def _discretize(a_tilde: FloatArray, b_tilde: FloatArray, dt: float
     return exponential[:n, :n], exponential[:n, n:]
 
 
-def _simulate(model, x0: FloatArray, u: FloatArray, horizon: float, points: int
+def _simulate(model: LinearModel, x0: FloatArray, u: FloatArray, horizon: float, points: int
               ) -> tuple[FloatArray, FloatArray]:
     time = np.linspace(0.0, horizon, points)
     phi, gamma = _discretize(model.state_matrix(), model.input_matrix(), time[1] - time[0])
@@ -153,12 +154,12 @@ def _simulate(model, x0: FloatArray, u: FloatArray, horizon: float, points: int
     return time, x
 
 
-def _outputs(model, x: FloatArray, u: FloatArray) -> dict[str, FloatArray]:
+def _outputs(model: LinearModel, x: FloatArray, u: FloatArray) -> dict[str, FloatArray]:
     y = x @ model.C.T + model.D @ u
     return {name: y[:, k] for k, name in enumerate(model.outputs)}
 
 
-def step_response(model, input_name: str, horizon: float, *, amplitude: float = 1.0,
+def step_response(model: LinearModel, input_name: str, horizon: float, *, amplitude: float = 1.0,
                   points: int = 801) -> Response:
     """Return the response to a step of ``amplitude`` (input units) at t = 0 from trim.
 
@@ -177,7 +178,7 @@ def step_response(model, input_name: str, horizon: float, *, amplitude: float = 
     return Response("step", input_name, time, _outputs(model, x, u))
 
 
-def impulse_response(model, input_name: str, horizon: float, *, amplitude: float = 1.0,
+def impulse_response(model: LinearModel, input_name: str, horizon: float, *, amplitude: float = 1.0,
                      points: int = 801) -> Response:
     """Return the response to a unit-area impulse (input units · s) at t = 0.
 
@@ -197,7 +198,7 @@ def impulse_response(model, input_name: str, horizon: float, *, amplitude: float
     return Response("impulse", input_name, time, _outputs(model, x, zero))
 
 
-def initial_response(model, x0: dict[str, float], horizon: float, *, points: int = 801
+def initial_response(model: LinearModel, x0: dict[str, float], horizon: float, *, points: int = 801
                      ) -> Response:
     """Return the free response from initial perturbations ``x0`` (state name -> value).
 

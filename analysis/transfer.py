@@ -19,10 +19,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 import numpy.typing as npt
+
+if TYPE_CHECKING:
+    from analysis.statespace import LinearModel
 
 FloatArray = npt.NDArray[np.float64]
 ComplexArray = npt.NDArray[np.complex128]
@@ -592,7 +595,8 @@ def prune_idle_integrators(M: FloatArray, A: FloatArray, b: FloatArray, c: Float
     return M[index], A[index], b[keep], c[keep]
 
 
-def transfer_function(model, input_name: str, output_name: str) -> FactoredTransferFunction:
+def transfer_function(model: LinearModel, input_name: str, output_name: str
+                      ) -> FactoredTransferFunction:
     """Return the factored transfer function output/input of a :class:`LinearModel`.
 
     Examples
@@ -611,7 +615,8 @@ def transfer_function(model, input_name: str, output_name: str) -> FactoredTrans
                           output_unit=model.units.get(output_name, ""))
 
 
-def check_transfer_function(model, tf: FactoredTransferFunction) -> tuple[Check, ...]:
+def check_transfer_function(model: LinearModel, tf: FactoredTransferFunction
+                            ) -> tuple[Check, ...]:
     """Run :func:`check_channel` for a transfer function of ``model`` (idle states pruned).
 
     Examples
@@ -627,7 +632,7 @@ def check_transfer_function(model, tf: FactoredTransferFunction) -> tuple[Check,
     return check_channel(tf, M, A, b, c, d)
 
 
-def to_control(tf: FactoredTransferFunction):
+def to_control(tf: FactoredTransferFunction) -> Any:
     """Return a python-control ``TransferFunction`` with the signal names of ``tf``.
 
     Examples

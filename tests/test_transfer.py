@@ -146,3 +146,20 @@ def test_factor_grouping_and_display():
     assert "ζ = 0.7071" in g._repr_html_()
     record = json.loads(json.dumps(g.to_dict()))
     assert record["denominator"][0]["natural_frequency"] == pytest.approx(math.sqrt(2))
+
+
+def test_every_transfer_function_the_program_builds_for_fc1_passes():
+    # The "must show": all 26 channels of FC1 (generated models via the loader),
+    # including the seed's six and the rate versions, pass the three checks.
+    from analysis.aircraft import load_aircraft
+    from analysis.report import RATE_CHANNELS, SEED_CHANNELS, analyze_condition
+
+    aircraft = load_aircraft("f104a")
+    analysis = analyze_condition(aircraft, aircraft.condition("FC1"))
+    checks = [c for fam in analysis.families.values() for cs in fam.checks.values() for c in cs]
+    assert len(checks) == 3 * 26
+    assert all(c.passed for c in checks)
+    for family, input_name, output in SEED_CHANNELS + RATE_CHANNELS:
+        assert (input_name, output) in analysis.families[family].checks
+    frequency = [c for c in checks if c.name.startswith("factored")]
+    assert max(c.error for c in frequency) < 1e-9
