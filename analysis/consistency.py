@@ -39,6 +39,7 @@ from analysis.derivative_names import (
     LATERAL_DIMENSIONLESS,
     LONGITUDINAL_DIMENSIONAL,
     LONGITUDINAL_DIMENSIONLESS,
+    UDOT_DIMENSIONAL,
 )
 
 REBUILD_TOLERANCE = 0.01
@@ -145,7 +146,7 @@ def _rebuilt(condition: Condition, group: str, *, mass: float | None = None,
     if mass is not None:
         arguments["mass"] = mass
     body = dimensional_from_dimensionless(
-        coefficients, thrust_inclination=condition.thrust_inclination, include_udot=True,
+        coefficients, thrust_inclination=condition.thrust_inclination,
         **arguments)
     return body if body_axes else stability_from_body(body, condition.alpha0)
 
@@ -162,8 +163,12 @@ def _rebuild_findings(condition: Condition, *, mass: float | None = None,
             rebuilt = unprimed_from_primed(rebuilt, condition.Ix, condition.Iz, condition.Ixz)
         values = getattr(condition, given)
         check = f"{group} from the dimensionless set"
+        # The u̇ derivatives are compared only where the file gives them: CR-2144 and most
+        # tables do not, and the model then takes them as zero.
+        compared = [name for name in names if name not in _THRUST
+                    and (name not in UDOT_DIMENSIONAL or name in condition.file_dimensional)]
         findings += [Finding(condition.name, check, name, values[name], rebuilt[name],
-                             REBUILD_TOLERANCE) for name in names if name not in _THRUST]
+                             REBUILD_TOLERANCE) for name in compared]
     return findings
 
 

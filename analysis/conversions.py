@@ -31,8 +31,8 @@ rotated to body axes at α0 (:mod:`analysis.axes`) and the lateral moments are d
 body inertias and primed with them, which is how CR-2144 builds its dimensional table.
 
 In body axes α̇ = (u ẇ − w u̇)/(u² + w²) depends on u̇ as well: the exact linearisation has
-u̇ derivatives X_u̇ = −tan α0·X_ẇ (and likewise Z, M) that the body-axis small-perturbation
-model of ``generated.longitudinal`` has no place for. ``include_udot=True`` returns them.
+u̇ derivatives X_u̇ = −tan α0·X_ẇ (and likewise Z, M), parameters ``Xudot``, ``Zudot``,
+``Mudot`` of ``generated.longitudinal``.
 Thrust derivatives follow from the thrust line, not from coefficients:
 X_δT = cos ε/m, Z_δT = −sin ε/m, M_δT = 0.
 
@@ -115,7 +115,6 @@ def dimensional_from_dimensionless(
     Iz: float,
     Ixz: float,
     thrust_inclination: float = 0.0,
-    include_udot: bool = False,
 ) -> dict[str, float]:
     """Convert dimensionless stability-axis derivatives to CR-2144's dimensional ones.
 
@@ -141,8 +140,6 @@ def dimensional_from_dimensionless(
         Body-axis inertias, slug·ft².
     thrust_inclination : float, optional
         Angle ε of the thrust line above the body x-axis, rad.
-    include_udot : bool, optional
-        Also return ``Xudot``, ``Zudot``, ``Mudot`` (see the module docstring).
 
     Returns
     -------
@@ -170,8 +167,7 @@ def dimensional_from_dimensionless(
         body["XdT"] = math.cos(thrust_inclination) / mass
         body["ZdT"] = -math.sin(thrust_inclination) / mass
         body["MdT"] = 0.0
-        names = LONGITUDINAL_DIMENSIONAL + (UDOT_DIMENSIONAL if include_udot else ())
-        out.update({name: body[name] for name in names})
+        out.update({name: body[name] for name in LONGITUDINAL_DIMENSIONAL})
     if any(name in coefficients for name in LATERAL_DIMENSIONLESS):
         c = {name: float(coefficients.get(name, 0.0)) for name in LATERAL_DIMENSIONLESS}
         Q, K, hat = qbar_S / mass, qbar_S * b, b / (2.0 * V)
@@ -250,7 +246,7 @@ def dimensionless_from_dimensional(
     if any(name in derivatives for name in LONGITUDINAL_DIMENSIONAL):
         if CL is None or CD is None:
             raise ValueError("a longitudinal set needs the trim coefficients CL and CD")
-        body = {name: float(derivatives[name]) for name in LONGITUDINAL_DIMENSIONAL}
+        body = {name: float(derivatives.get(name, 0.0)) for name in LONGITUDINAL_DIMENSIONAL}
         # The ẇ derivatives come from one stability-axis ẇ_s column, ẇ_s = ẇ cos α0 − u̇ sin α0:
         # the matching u̇ derivatives are −tan α0 times the ẇ ones.
         for udot, wdot in zip(UDOT_DIMENSIONAL, ("Xwdot", "Zwdot", "Mwdot")):

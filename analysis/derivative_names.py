@@ -28,9 +28,9 @@ from __future__ import annotations
 
 #: Dimensional longitudinal derivatives, in the order of generated.longitudinal.PARAMETERS.
 LONGITUDINAL_DIMENSIONAL: tuple[str, ...] = (
-    "Xu", "Xw", "Xwdot", "Xq", "Xde", "XdT",
-    "Zu", "Zw", "Zwdot", "Zq", "Zde", "ZdT",
-    "Mu", "Mw", "Mwdot", "Mq", "Mde", "MdT",
+    "Xu", "Xw", "Xwdot", "Xudot", "Xq", "Xde", "XdT",
+    "Zu", "Zw", "Zwdot", "Zudot", "Zq", "Zde", "ZdT",
+    "Mu", "Mw", "Mwdot", "Mudot", "Mq", "Mde", "MdT",
 )
 
 #: Dimensional lateral derivatives (L, N primed), in the order of generated.lateral.PARAMETERS.
@@ -57,7 +57,7 @@ LATERAL_DIMENSIONLESS: tuple[str, ...] = (
 LATERAL_ALTERNATIVES: dict[str, str] = {"Ybeta": "Yv", "Yda_star": "Yda", "Ydr_star": "Ydr"}
 
 #: The u̇ derivatives that the exact linearisation of the α̇ terms produces in body axes at
-#: α0 ≠ 0 (X/m, Z/m, M/Iy per ft/s²); the generated body-axis model has no such parameters.
+#: α0 ≠ 0 (X/m, Z/m, M/Iy per ft/s²); CR-2144 does not tabulate them (zero in its data).
 UDOT_DIMENSIONAL: tuple[str, ...] = ("Xudot", "Zudot", "Mudot")
 
 # Unit templates (see the module docstring).

@@ -17,12 +17,10 @@ force rows divided by m, the pitch row by Iy, the rolling and yawing rows multip
 inverse of the x-z inertia block (which makes them primed, CR-2144 Section II), the side
 force row divided by m·V with the v column multiplied by V (Δβ = Δv/V at β = 0).
 
-The generated model carries ẇ derivatives (Xẇ, Zẇ, Mẇ) but none in u̇. The aerodynamic
-model's α̇ = (u ẇ − w u̇)/(u² + w²) linearises to (U0 Δẇ − W0 Δu̇)/V², so its u̇
-derivatives are exactly −(W0/U0) times its ẇ ones. The conversion returns them
-(``include_udot=True``); the comparison completes the symbolic M with them, so that all
-entries, and the explicit forms M⁻¹A, M⁻¹B used for the finite differences, compare like
-with like, and reports what the generated model as is (without them) does to M⁻¹A.
+The aerodynamic model's α̇ = (u ẇ − w u̇)/(u² + w²) linearises to (U0 Δẇ − W0 Δu̇)/V², so
+besides its ẇ derivatives (Xẇ, Zẇ, Mẇ) it has u̇ derivatives, exactly −(W0/U0) times the
+ẇ ones; the derivation carries both (``Xudot``, ``Zudot``, ``Mudot``) and the conversion
+returns both, so every entry of M, A, B compares like with like.
 """
 
 from __future__ import annotations
@@ -220,7 +218,7 @@ def symbolic_derivatives(trim: TrimResult) -> dict[str, float]:
     derivatives = dimensional_from_dimensionless(
         dimensionless_at_trim(trim), density=data.density, airspeed=trim.airspeed,
         alpha0=trim.alpha, S=data.S, b=data.b, cbar=data.cbar, mass=m, Ix=Ix, Iy=Iy,
-        Iz=Iz, Ixz=Ixz, thrust_inclination=data.thrust_inclination, include_udot=True)
+        Iz=Iz, Ixz=Ixz, thrust_inclination=data.thrust_inclination)
     return {**derivatives, "U0": trim.airspeed * math.cos(trim.alpha),
             "W0": trim.airspeed * math.sin(trim.alpha), "theta0": trim.theta, "g": g}
 
@@ -231,12 +229,8 @@ def _require_wings_level(trim: TrimResult) -> None:
                              "needs a wings-level, zero-sideslip trim (turn rate and beta 0)")
 
 
-def symbolic_matrices(trim: TrimResult, *, complete: bool = True
-                      ) -> dict[str, tuple[NDArray[np.float64], ...]]:
+def symbolic_matrices(trim: TrimResult) -> dict[str, tuple[NDArray[np.float64], ...]]:
     """(M, A, B) of the generated longitudinal and lateral extended models at the trim.
-
-    With ``complete`` the longitudinal M gets the conversion's u̇ derivatives
-    (:func:`complete_alpha_rate_column`); without, it is the generated model as is.
 
     Examples
     --------
@@ -254,9 +248,6 @@ def symbolic_matrices(trim: TrimResult, *, complete: bool = True
     for family, module in (("longitudinal", longitudinal_extended),
                            ("lateral", lateral_extended)):
         result[family] = module.matrices(**{name: values[name] for name in module.PARAMETERS})
-    if complete:
-        M, A, B = result["longitudinal"]
-        result["longitudinal"] = (complete_alpha_rate_column(M, values), A, B)
     return result
 
 
@@ -298,26 +289,6 @@ def symbolic_form(lin: Linearization, trim: TrimResult
     E[1:3] = np.eye(6)[1:3]  # J⁻¹·J, exactly (checked above)
     lateral = (E, rows @ A @ columns, rows @ B)
     return {"longitudinal": longitudinal, "lateral": lateral}
-
-
-def complete_alpha_rate_column(M: NDArray[np.float64], derivatives: dict[str, float]
-                               ) -> NDArray[np.float64]:
-    """Add the u̇ derivatives the generated longitudinal M has no place for.
-
-    The conversion's Xu̇, Zu̇, Mu̇ (from α̇ = (u ẇ − w u̇)/(u² + w²)) enter the u̇ column the
-    way Xẇ, Zẇ, Mẇ enter the ẇ column: M[u, u̇] = 1 − Xu̇, M[w, u̇] = −Zu̇, M[q, u̇] = −Mu̇.
-
-    Examples
-    --------
-    >>> M = complete_alpha_rate_column(np.eye(4), {"Xudot": 0.5, "Zudot": 0.0, "Mudot": 0.1})
-    >>> M[:, 0].tolist()
-    [0.5, 0.0, -0.1, 0.0]
-    """
-    completed = np.array(M, dtype=float)
-    completed[0, 0] -= derivatives["Xudot"]
-    completed[1, 0] -= derivatives["Zudot"]
-    completed[2, 0] -= derivatives["Mudot"]
-    return completed
 
 
 def relative_difference(a: NDArray[np.float64], b: NDArray[np.float64]) -> float:
@@ -381,12 +352,10 @@ def compare_linearizations(trim: TrimResult, *, eps: float = 1e-6) -> dict[str, 
     -------
     dict
         ``max_relative_difference``: ``ad_vs_symbolic`` (row-scaled E, A, B entry by entry,
-        symbolic M completed with its u̇ column; :func:`relative_difference`),
+        :func:`relative_difference`),
         ``ad_explicit_vs_symbolic`` and ``finite_difference_vs_symbolic`` (E⁻¹A, E⁻¹B against
         M⁻¹A, M⁻¹B, :func:`row_relative_difference`); per family the same; the
-        ``coupling`` of the AD blocks (must be 0.0); ``alpha_rate_u_column``: the AD u̇
-        derivatives and what leaving them out (the generated model as is) does to M⁻¹A;
-        and the matrices themselves.
+        ``coupling`` of the AD blocks (must be 0.0); and the matrices themselves.
 
     Examples
     --------
@@ -398,7 +367,7 @@ def compare_linearizations(trim: TrimResult, *, eps: float = 1e-6) -> dict[str, 
     True
     """
     lin = linearize(trim)
-    completed, as_generated = symbolic_matrices(trim), symbolic_matrices(trim, complete=False)
+    symbolic = symbolic_matrices(trim)
     ad = symbolic_form(lin, trim)
 
     fd_A, fd_B = finite_difference_linearization(trim, eps=eps)
@@ -408,20 +377,17 @@ def compare_linearizations(trim: TrimResult, *, eps: float = 1e-6) -> dict[str, 
 
     families: dict[str, Any] = {}
     for family in ("longitudinal", "lateral"):
-        M, A, B = completed[family]
+        M, A, B = symbolic[family]
         sym_A, sym_B = np.linalg.solve(M, A), np.linalg.solve(M, B)
-        M0, A0 = as_generated[family][0], as_generated[family][1]
         families[family] = {
             "ad_vs_symbolic": max(relative_difference(x, y) for x, y in
-                                  zip(ad[family], completed[family])),
+                                  zip(ad[family], symbolic[family])),
             "ad_explicit_vs_symbolic": max(
                 row_relative_difference(ad_explicit[family][0], sym_A),
                 row_relative_difference(ad_explicit[family][1], sym_B)),
             "finite_difference_vs_symbolic": max(
                 row_relative_difference(fd[family][0], sym_A),
                 row_relative_difference(fd[family][1], sym_B)),
-            "generated_as_is_explicit_A": row_relative_difference(
-                ad_explicit[family][0], np.linalg.solve(M0, A0)),
             "symbolic": {"M": M.tolist(), "A": A.tolist(), "B": B.tolist()},
             "ad": {"M": ad[family][0].tolist(), "A": ad[family][1].tolist(),
                    "B": ad[family][2].tolist()},
@@ -438,12 +404,6 @@ def compare_linearizations(trim: TrimResult, *, eps: float = 1e-6) -> dict[str, 
             for key in ("ad_vs_symbolic", "ad_explicit_vs_symbolic",
                         "finite_difference_vs_symbolic")},
         "coupling": lin.coupling(),
-        "alpha_rate_u_column": {
-            "ad": {name: float(-ad["longitudinal"][0][i, 0] + (i == 0))
-                   for i, name in enumerate(("Xudot", "Zudot", "Mudot"))},
-            "generated_as_is_explicit_A_relative_difference":
-                families["longitudinal"]["generated_as_is_explicit_A"],
-        },
         "finite_difference_step": eps,
         "families": families,
     }

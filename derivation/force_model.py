@@ -9,8 +9,10 @@ Symmetric-aircraft assumptions (Etkin & Reid 1996, §4.9; Nelson 1998, §3.5): t
 is symmetric about its x-z plane, so the longitudinal forces and moment (X, Z, M) are even
 functions of the lateral perturbations (v, p, r, δa, δr) and the lateral ones (Y, L, N)
 odd: every cross derivative such as ∂X/∂v or ∂L/∂u is zero at a symmetric reference
-condition. Derivatives with respect to v̇, ṗ, ṙ and q̇, and ∂X/∂ẇ-type terms other than
-those listed in :data:`LONGITUDINAL_VARIABLES`, are neglected as is customary. Sideslip
+condition. Derivatives with respect to v̇, ṗ, ṙ and q̇ are neglected as is customary.
+The u̇ derivatives are kept: aerodynamic α̇ terms, with α̇ = (u·ẇ − w·u̇)/(u² + w²),
+give X_u̇ = −tan α0·X_ẇ (and likewise for Z and M) in body axes when α0 ≠ 0; they vanish in
+stability axes and CR-2144 does not tabulate them (zero in its data). Sideslip
 enters the rolling and yawing moments as β = v/V0 (first order), so L_β = V0·L_v.
 
 A model variant (for example without M_ẇ) is a :class:`ForceModel` with that derivative
@@ -26,7 +28,7 @@ import sympy as sp
 from derivation.names import LATERAL_INPUTS, LONGITUDINAL_INPUTS
 
 # The perturbation variable each derivative multiplies, in names.py order.
-LONGITUDINAL_VARIABLES: tuple[str, ...] = ("u", "w", "wdot", "q", "de", "dT")
+LONGITUDINAL_VARIABLES: tuple[str, ...] = ("u", "w", "wdot", "udot", "q", "de", "dT")
 SIDE_VARIABLES: tuple[str, ...] = ("v", "p", "r", "da", "dr")
 ROLL_YAW_VARIABLES: tuple[str, ...] = ("beta", "p", "r", "da", "dr")
 
@@ -80,14 +82,15 @@ def perturbation_forces(model: ForceModel, state: sp.Matrix, state_rate: sp.Matr
     forces, moments : 3×1 matrices, functions of the total (not perturbed) state.
     """
     u, v, w, p, q, r = state[0:6]
-    wdot = state_rate[2]
+    udot, wdot = state_rate[0], state_rate[2]
     m, Ix, Iy, Iz, _Ixz, _g = mass
     U0, W0 = reference["U0"], reference["W0"]
     V0 = sp.sqrt(U0**2 + W0**2)
     d_e, d_T = (controls[name] for name in LONGITUDINAL_INPUTS)
     d_a, d_r = (controls[name] for name in LATERAL_INPUTS)
 
-    longitudinal = {"u": u - U0, "w": w - W0, "wdot": wdot, "q": q, "de": d_e, "dT": d_T}
+    longitudinal = {"u": u - U0, "w": w - W0, "wdot": wdot, "udot": udot, "q": q,
+                    "de": d_e, "dT": d_T}
     side = {"v": v, "p": p, "r": r, "da": d_a, "dr": d_r}
     roll_yaw = {"beta": v / V0, "p": p, "r": r, "da": d_a, "dr": d_r}
 

@@ -7,8 +7,8 @@ import casadi
 RIGID_BODY_STATES = ('u', 'v', 'w', 'p', 'q', 'r', 'phi', 'theta', 'psi', 'x_E', 'y_E', 'h')
 
 PARAMETERS = {
-    'longitudinal': ('Xu', 'Xw', 'Xwdot', 'Xq', 'Xde', 'XdT', 'Zu', 'Zw', 'Zwdot', 'Zq', 'Zde', 'ZdT', 'Mu', 'Mw', 'Mwdot', 'Mq', 'Mde', 'MdT', 'U0', 'W0', 'theta0', 'g'),
-    'longitudinal_extended': ('Xu', 'Xw', 'Xwdot', 'Xq', 'Xde', 'XdT', 'Zu', 'Zw', 'Zwdot', 'Zq', 'Zde', 'ZdT', 'Mu', 'Mw', 'Mwdot', 'Mq', 'Mde', 'MdT', 'U0', 'W0', 'theta0', 'g'),
+    'longitudinal': ('Xu', 'Xw', 'Xwdot', 'Xudot', 'Xq', 'Xde', 'XdT', 'Zu', 'Zw', 'Zwdot', 'Zudot', 'Zq', 'Zde', 'ZdT', 'Mu', 'Mw', 'Mwdot', 'Mudot', 'Mq', 'Mde', 'MdT', 'U0', 'W0', 'theta0', 'g'),
+    'longitudinal_extended': ('Xu', 'Xw', 'Xwdot', 'Xudot', 'Xq', 'Xde', 'XdT', 'Zu', 'Zw', 'Zwdot', 'Zudot', 'Zq', 'Zde', 'ZdT', 'Mu', 'Mw', 'Mwdot', 'Mudot', 'Mq', 'Mde', 'MdT', 'U0', 'W0', 'theta0', 'g'),
     'lateral': ('Yv', 'Yp', 'Yr', 'Yda', 'Ydr', 'Lbeta', 'Lp', 'Lr', 'Lda', 'Ldr', 'Nbeta', 'Np', 'Nr', 'Nda', 'Ndr', 'U0', 'W0', 'theta0', 'g'),
     'lateral_extended': ('Yv', 'Yp', 'Yr', 'Yda', 'Ydr', 'Lbeta', 'Lp', 'Lr', 'Lda', 'Ldr', 'Nbeta', 'Np', 'Nr', 'Nda', 'Ndr', 'U0', 'W0', 'theta0', 'g'),
     'lateral_unprimed': ('Yv', 'Yp', 'Yr', 'Yda', 'Ydr', 'Lbeta_unprimed', 'Lp_unprimed', 'Lr_unprimed', 'Lda_unprimed', 'Ldr_unprimed', 'Nbeta_unprimed', 'Np_unprimed', 'Nr_unprimed', 'Nda_unprimed', 'Ndr_unprimed', 'U0', 'W0', 'theta0', 'g', 'Ix', 'Iz', 'Ixz'),
@@ -23,18 +23,21 @@ def longitudinal():
     Xu = casadi.SX.sym('Xu')
     Xw = casadi.SX.sym('Xw')
     Xwdot = casadi.SX.sym('Xwdot')
+    Xudot = casadi.SX.sym('Xudot')
     Xq = casadi.SX.sym('Xq')
     Xde = casadi.SX.sym('Xde')
     XdT = casadi.SX.sym('XdT')
     Zu = casadi.SX.sym('Zu')
     Zw = casadi.SX.sym('Zw')
     Zwdot = casadi.SX.sym('Zwdot')
+    Zudot = casadi.SX.sym('Zudot')
     Zq = casadi.SX.sym('Zq')
     Zde = casadi.SX.sym('Zde')
     ZdT = casadi.SX.sym('ZdT')
     Mu = casadi.SX.sym('Mu')
     Mw = casadi.SX.sym('Mw')
     Mwdot = casadi.SX.sym('Mwdot')
+    Mudot = casadi.SX.sym('Mudot')
     Mq = casadi.SX.sym('Mq')
     Mde = casadi.SX.sym('Mde')
     MdT = casadi.SX.sym('MdT')
@@ -43,9 +46,11 @@ def longitudinal():
     theta0 = casadi.SX.sym('theta0')
     g = casadi.SX.sym('g')
     M = casadi.SX(4, 4)
-    M[0, 0] = 1
+    M[0, 0] = 1 - Xudot
     M[0, 1] = -Xwdot
+    M[1, 0] = -Zudot
     M[1, 1] = 1 - Zwdot
+    M[2, 0] = -Mudot
     M[2, 1] = -Mwdot
     M[2, 2] = 1
     M[3, 3] = 1
@@ -69,7 +74,7 @@ def longitudinal():
     B[1, 1] = ZdT
     B[2, 0] = Mde
     B[2, 1] = MdT
-    return casadi.Function('longitudinal', [Xu, Xw, Xwdot, Xq, Xde, XdT, Zu, Zw, Zwdot, Zq, Zde, ZdT, Mu, Mw, Mwdot, Mq, Mde, MdT, U0, W0, theta0, g], [M, A, B], PARAMETERS['longitudinal'], ['M', 'A', 'B'])
+    return casadi.Function('longitudinal', [Xu, Xw, Xwdot, Xudot, Xq, Xde, XdT, Zu, Zw, Zwdot, Zudot, Zq, Zde, ZdT, Mu, Mw, Mwdot, Mudot, Mq, Mde, MdT, U0, W0, theta0, g], [M, A, B], PARAMETERS['longitudinal'], ['M', 'A', 'B'])
 
 
 def longitudinal_extended():
@@ -80,18 +85,21 @@ def longitudinal_extended():
     Xu = casadi.SX.sym('Xu')
     Xw = casadi.SX.sym('Xw')
     Xwdot = casadi.SX.sym('Xwdot')
+    Xudot = casadi.SX.sym('Xudot')
     Xq = casadi.SX.sym('Xq')
     Xde = casadi.SX.sym('Xde')
     XdT = casadi.SX.sym('XdT')
     Zu = casadi.SX.sym('Zu')
     Zw = casadi.SX.sym('Zw')
     Zwdot = casadi.SX.sym('Zwdot')
+    Zudot = casadi.SX.sym('Zudot')
     Zq = casadi.SX.sym('Zq')
     Zde = casadi.SX.sym('Zde')
     ZdT = casadi.SX.sym('ZdT')
     Mu = casadi.SX.sym('Mu')
     Mw = casadi.SX.sym('Mw')
     Mwdot = casadi.SX.sym('Mwdot')
+    Mudot = casadi.SX.sym('Mudot')
     Mq = casadi.SX.sym('Mq')
     Mde = casadi.SX.sym('Mde')
     MdT = casadi.SX.sym('MdT')
@@ -102,9 +110,11 @@ def longitudinal_extended():
     t0 = casadi.cos(theta0)
     t1 = casadi.sin(theta0)
     M = casadi.SX(6, 6)
-    M[0, 0] = 1
+    M[0, 0] = 1 - Xudot
     M[0, 1] = -Xwdot
+    M[1, 0] = -Zudot
     M[1, 1] = 1 - Zwdot
+    M[2, 0] = -Mudot
     M[2, 1] = -Mwdot
     M[2, 2] = 1
     M[3, 3] = 1
@@ -136,7 +146,7 @@ def longitudinal_extended():
     B[1, 1] = ZdT
     B[2, 0] = Mde
     B[2, 1] = MdT
-    return casadi.Function('longitudinal_extended', [Xu, Xw, Xwdot, Xq, Xde, XdT, Zu, Zw, Zwdot, Zq, Zde, ZdT, Mu, Mw, Mwdot, Mq, Mde, MdT, U0, W0, theta0, g], [M, A, B], PARAMETERS['longitudinal_extended'], ['M', 'A', 'B'])
+    return casadi.Function('longitudinal_extended', [Xu, Xw, Xwdot, Xudot, Xq, Xde, XdT, Zu, Zw, Zwdot, Zudot, Zq, Zde, ZdT, Mu, Mw, Mwdot, Mudot, Mq, Mde, MdT, U0, W0, theta0, g], [M, A, B], PARAMETERS['longitudinal_extended'], ['M', 'A', 'B'])
 
 
 def lateral():

@@ -10,7 +10,7 @@ import numpy
 
 STATES = ('u', 'w', 'q', 'theta')
 INPUTS = ('delta_e', 'delta_T')
-PARAMETERS = ('Xu', 'Xw', 'Xwdot', 'Xq', 'Xde', 'XdT', 'Zu', 'Zw', 'Zwdot', 'Zq', 'Zde', 'ZdT', 'Mu', 'Mw', 'Mwdot', 'Mq', 'Mde', 'MdT', 'U0', 'W0', 'theta0', 'g')
+PARAMETERS = ('Xu', 'Xw', 'Xwdot', 'Xudot', 'Xq', 'Xde', 'XdT', 'Zu', 'Zw', 'Zwdot', 'Zudot', 'Zq', 'Zde', 'ZdT', 'Mu', 'Mw', 'Mwdot', 'Mudot', 'Mq', 'Mde', 'MdT', 'U0', 'W0', 'theta0', 'g')
 
 UNITS = {
     'u': 'ft/s',
@@ -22,18 +22,21 @@ UNITS = {
     'Xu': '1/s',
     'Xw': '1/s',
     'Xwdot': '1',
+    'Xudot': '1',
     'Xq': 'ft/(s*rad)',
     'Xde': 'ft/s^2/rad',
     'XdT': 'ft/s^2/lbf',
     'Zu': '1/s',
     'Zw': '1/s',
     'Zwdot': '1',
+    'Zudot': '1',
     'Zq': 'ft/(s*rad)',
     'Zde': 'ft/s^2/rad',
     'ZdT': 'ft/s^2/lbf',
     'Mu': '1/(ft*s)',
     'Mw': '1/(ft*s)',
     'Mwdot': '1/ft',
+    'Mudot': '1/ft',
     'Mq': '1/s',
     'Mde': '1/s^2/rad',
     'MdT': '1/(s^2*ft*lbf)',
@@ -53,18 +56,21 @@ DESCRIPTIONS = {
     'Xu': '(1/m) dX/du, per ft/s of u',
     'Xw': '(1/m) dX/dw, per ft/s of w',
     'Xwdot': '(1/m) dX/dwdot, per ft/s^2 of wdot',
+    'Xudot': '(1/m) dX/dudot, per ft/s^2 of udot',
     'Xq': '(1/m) dX/dq, per rad/s of q',
     'Xde': '(1/m) dX/dde, per rad of elevator',
     'XdT': '(1/m) dX/ddT, per lbf of thrust',
     'Zu': '(1/m) dZ/du, per ft/s of u',
     'Zw': '(1/m) dZ/dw, per ft/s of w',
     'Zwdot': '(1/m) dZ/dwdot, per ft/s^2 of wdot',
+    'Zudot': '(1/m) dZ/dudot, per ft/s^2 of udot',
     'Zq': '(1/m) dZ/dq, per rad/s of q',
     'Zde': '(1/m) dZ/dde, per rad of elevator',
     'ZdT': '(1/m) dZ/ddT, per lbf of thrust',
     'Mu': '(1/Iy) dM/du, per ft/s of u',
     'Mw': '(1/Iy) dM/dw, per ft/s of w',
     'Mwdot': '(1/Iy) dM/dwdot, per ft/s^2 of wdot',
+    'Mudot': '(1/Iy) dM/dudot, per ft/s^2 of udot',
     'Mq': '(1/Iy) dM/dq, per rad/s of q',
     'Mde': '(1/Iy) dM/dde, per rad of elevator',
     'MdT': '(1/Iy) dM/ddT, per lbf of thrust',
@@ -75,19 +81,21 @@ DESCRIPTIONS = {
 }
 
 
-def matrices(*, Xu, Xw, Xwdot, Xq, Xde, XdT, Zu, Zw, Zwdot, Zq, Zde, ZdT, Mu, Mw, Mwdot, Mq, Mde, MdT, U0, W0, theta0, g):
+def matrices(*, Xu, Xw, Xwdot, Xudot, Xq, Xde, XdT, Zu, Zw, Zwdot, Zudot, Zq, Zde, ZdT, Mu, Mw, Mwdot, Mudot, Mq, Mde, MdT, U0, W0, theta0, g):
     """Return (M, A, B) of M·ẋ = A·x + B·u for the given parameters (see PARAMETERS).
 
     Every argument may be a float or an array; arrays broadcast to one shape S and the
     matrices then have shape S + (n, n) and S + (n, m).
     """
-    shape = numpy.broadcast_shapes(numpy.shape(Xu), numpy.shape(Xw), numpy.shape(Xwdot), numpy.shape(Xq), numpy.shape(Xde), numpy.shape(XdT), numpy.shape(Zu), numpy.shape(Zw), numpy.shape(Zwdot), numpy.shape(Zq), numpy.shape(Zde), numpy.shape(ZdT), numpy.shape(Mu), numpy.shape(Mw), numpy.shape(Mwdot), numpy.shape(Mq), numpy.shape(Mde), numpy.shape(MdT), numpy.shape(U0), numpy.shape(W0), numpy.shape(theta0), numpy.shape(g))
+    shape = numpy.broadcast_shapes(numpy.shape(Xu), numpy.shape(Xw), numpy.shape(Xwdot), numpy.shape(Xudot), numpy.shape(Xq), numpy.shape(Xde), numpy.shape(XdT), numpy.shape(Zu), numpy.shape(Zw), numpy.shape(Zwdot), numpy.shape(Zudot), numpy.shape(Zq), numpy.shape(Zde), numpy.shape(ZdT), numpy.shape(Mu), numpy.shape(Mw), numpy.shape(Mwdot), numpy.shape(Mudot), numpy.shape(Mq), numpy.shape(Mde), numpy.shape(MdT), numpy.shape(U0), numpy.shape(W0), numpy.shape(theta0), numpy.shape(g))
     M = numpy.zeros(shape + (4, 4))
     A = numpy.zeros(shape + (4, 4))
     B = numpy.zeros(shape + (4, 2))
-    M[..., 0, 0] = 1
+    M[..., 0, 0] = 1 - Xudot
     M[..., 0, 1] = -Xwdot
+    M[..., 1, 0] = -Zudot
     M[..., 1, 1] = 1 - Zwdot
+    M[..., 2, 0] = -Mudot
     M[..., 2, 1] = -Mwdot
     M[..., 2, 2] = 1
     M[..., 3, 3] = 1

@@ -198,7 +198,7 @@ def test_conversion_is_the_exact_linearisation_of_the_model(seed):
     # of the same force or moment keeps a margin, while a missing term (≥1e-3) would fail.
     c = _random_coefficients(seed)
     expected = _finite_difference_derivatives(c, CASE)
-    converted = dimensional_from_dimensionless(c, include_udot=True, **CASE)
+    converted = dimensional_from_dimensionless(c, **CASE)
     names = LONGITUDINAL_DIMENSIONAL + LATERAL_DIMENSIONAL + ("Xudot", "Zudot", "Mudot")
     scale = {name: max(abs(expected[n]) for n in names if n[0] == name[0]) for name in names}
     for name in names:

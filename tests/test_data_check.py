@@ -87,7 +87,7 @@ def test_stability_axis_values_are_named(tmp_path):
     loaded = load_aircraft("f104a").condition()
 
     def to_stability(fc1):
-        body = dimensional_from_dimensionless(loaded.dimensionless, include_udot=True,
+        body = dimensional_from_dimensionless(loaded.dimensionless,
                                               **loaded.conversion_arguments())
         stability = stability_from_body(body, loaded.alpha0)
         for name in list(fc1["dimensional"]):

@@ -69,9 +69,9 @@ def _level(matrix: sp.Matrix) -> sp.Matrix:
 
 def test_level_flight_longitudinal_matches_textbook_state_matrix():
     # Nelson (1998), Flight Stability and Automatic Control, 2nd ed., §4.4, state-space
-    # form with Xẇ = Xq = Zẇ = Zq = 0 about level flight in stability axes (W0 = θ0 = 0).
+    # form with Xẇ = Xq = Zẇ = Zq = 0 and no u̇ derivatives about level flight in stability axes (W0 = θ0 = 0).
     form = by_name()["longitudinal"]
-    zero = {S(n): 0 for n in ("Xwdot", "Xq", "Zwdot", "Zq")}
+    zero = {S(n): 0 for n in ("Xwdot", "Xudot", "Xq", "Zwdot", "Zudot", "Zq", "Mudot")}
     A, B = _explicit(form)
     A, B = _level(A.subs(zero)), _level(B.subs(zero))
     Xu, Xw, Zu, Zw, Mu, Mw, Mwd, Mq, U0, g = (S(n) for n in (
@@ -113,7 +113,8 @@ def test_body_axis_equations_of_the_reference_file_come_out_with_alpha0():
     # The body-axis equations listed in the project's F-104A reference file (the ones that
     # reproduce CR-2144's roots), with θ0 = α0 + γ0 and Zẇ = Zq = Xq = Xẇ = 0.
     f = by_name()
-    zero = {S(n): 0 for n in ("Xwdot", "Xq", "Zwdot", "Zq", "Yp", "Yr")}
+    zero = {S(n): 0 for n in ("Xwdot", "Xudot", "Xq", "Zwdot", "Zudot", "Zq", "Mudot",
+                              "Yp", "Yr")}
     U0, W0, th, g = S("U0"), S("W0"), S("theta0"), S("g")
     V = sp.sqrt(U0**2 + W0**2)
     lon = f["longitudinal"]
@@ -183,11 +184,21 @@ def test_excluding_a_derivative_removes_exactly_its_entry():
     assert base.A == without.A and base.B == without.B
 
 
+def test_alpha_rate_in_body_axes_gives_the_udot_column():
+    # An α̇ derivative in body axes: α̇ = (U0·ẇ − W0·u̇)/V² to first order, so a force
+    # X_α̇·α̇ contributes X_ẇ = X_α̇·U0/V² and X_u̇ = −X_α̇·W0/V² = −tan α0·X_ẇ; the
+    # derived M carries both in the columns of u̇ and ẇ with the same sign convention.
+    M = by_name()["longitudinal"].M
+    assert M[0, 0] == 1 - S("Xudot") and M[1, 0] == -S("Zudot") and M[2, 0] == -S("Mudot")
+    assert M[0, 1] == -S("Xwdot") and M[1, 1] == 1 - S("Zwdot") and M[2, 1] == -S("Mwdot")
+
+
 def test_parameter_names_are_the_documented_stable_ones():
     # These names are the public contract with aircraft files and hand-derivation checks:
     # changing one is a breaking change, so it must show up here.
-    lon = ("Xu", "Xw", "Xwdot", "Xq", "Xde", "XdT", "Zu", "Zw", "Zwdot", "Zq", "Zde", "ZdT",
-           "Mu", "Mw", "Mwdot", "Mq", "Mde", "MdT", "U0", "W0", "theta0", "g")
+    lon = ("Xu", "Xw", "Xwdot", "Xudot", "Xq", "Xde", "XdT",
+           "Zu", "Zw", "Zwdot", "Zudot", "Zq", "Zde", "ZdT",
+           "Mu", "Mw", "Mwdot", "Mudot", "Mq", "Mde", "MdT", "U0", "W0", "theta0", "g")
     side = ("Yv", "Yp", "Yr", "Yda", "Ydr")
     primed = ("Lbeta", "Lp", "Lr", "Lda", "Ldr", "Nbeta", "Np", "Nr", "Nda", "Ndr")
     reference = ("U0", "W0", "theta0", "g")

@@ -37,15 +37,14 @@ def report(level):
 @pytest.fixture(scope="module")
 def blocks(level):
     lin = linearize(level)
-    return symbolic_form(lin, level), symbolic_matrices(level), symbolic_matrices(
-        level, complete=False)
+    return symbolic_form(lin, level), symbolic_matrices(level)
 
 
 @pytest.mark.parametrize("family", ["longitudinal", "lateral"])
 def test_ad_equals_symbolic_entry_by_entry(blocks, family):
     # Same mathematics (the aero model and the data conversion): 1e-9 relative per entry
     # allows for rounding only; zeros must be exactly zero on both sides.
-    ad, symbolic, _ = blocks
+    ad, symbolic = blocks
     for name, a, s in zip("MAB", ad[family], symbolic[family]):
         assert relative_difference(a, s) < 1e-9, name
         assert np.array_equal(a == 0.0, s == 0.0), f"{name}: structural zeros differ"
@@ -56,20 +55,14 @@ def test_longitudinal_and_lateral_decouple_exactly(level):
     assert linearize(level).coupling() == 0.0
 
 
-def test_generated_model_lacks_only_the_udot_column(blocks, level):
-    # The generated model has Xwdot, Zwdot, Mwdot but no udot terms, whereas
+def test_alpha_rate_gives_udot_derivatives_in_body_axes(blocks, level):
     # alpha_dot = (u wdot - w udot)/(u^2 + w^2) gives Mudot = -(W0/U0) Mwdot exactly, i.e.
-    # M[q, udot] = -Mudot = -tan(alpha) M[q, wdot]. Everything else agrees to rounding: the
-    # u-dot column is the whole difference.
-    ad, _, as_generated = blocks
-    M_ad, A_ad, B_ad = ad["longitudinal"]
-    M_gen, A_gen, B_gen = as_generated["longitudinal"]
-    assert relative_difference(A_ad, A_gen) < 1e-9
-    assert relative_difference(B_ad, B_gen) < 1e-9
-    assert relative_difference(M_ad[:, 1:], M_gen[:, 1:]) < 1e-9
+    # M[q, udot] = -tan(alpha) M[q, wdot], in the AD result and in the generated model alike.
+    ad, symbolic = blocks
     tan_alpha = math.tan(level.alpha)
-    assert M_ad[2, 0] == pytest.approx(-tan_alpha * M_gen[2, 1], rel=1e-12)
-    assert M_gen[2, 0] == 0.0
+    for M in (ad["longitudinal"][0], symbolic["longitudinal"][0]):
+        assert M[2, 0] != 0.0
+        assert M[2, 0] == pytest.approx(-tan_alpha * M[2, 1], rel=1e-12)
 
 
 def test_ad_matches_central_differences_of_the_residual(level):

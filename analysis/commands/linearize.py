@@ -80,9 +80,4 @@ def run(args: argparse.Namespace) -> int:
     print(f"  AD vs symbolic                 {difference['ad_explicit_vs_symbolic']:.3g}")
     print(f"  finite differences vs symbolic {difference['finite_difference_vs_symbolic']:.3g}")
     print(f"longitudinal-lateral coupling (AD): {report['coupling']:g}")
-    udot = report["alpha_rate_u_column"]
-    print("u-dot derivatives of alpha-dot, absent from the generated model: "
-          + ", ".join(f"{k} {v:.4g}" for k, v in udot["ad"].items())
-          + f"; leaving them out changes M^-1 A by "
-            f"{udot['generated_as_is_explicit_A_relative_difference']:.3g} of a row's scale")
     return 0
