@@ -61,8 +61,8 @@ def test_fc1_dimensional_derivatives_are_the_cr2144_table():
 
 
 def test_parameters_are_the_generated_keyword_arguments():
-    longitudinal = pytest.importorskip("generated.longitudinal")
-    lateral = pytest.importorskip("generated.lateral")
+    from generated import lateral, longitudinal
+
     fc1 = load_aircraft("f104a").condition()
     assert tuple(fc1.longitudinal_parameters()) == longitudinal.PARAMETERS
     assert tuple(fc1.lateral_parameters()) == lateral.PARAMETERS
@@ -73,7 +73,8 @@ def test_parameters_are_the_generated_keyword_arguments():
 def test_fc1_lateral_roots_through_the_loader():
     # Reference file [A]: roll 1/T_R = 1.860 1/s and Dutch roll ζ = −0.0344, ω = 2.096 rad/s
     # recomputed from the dimensional table; 0.5 % covers the printed figures.
-    lateral = pytest.importorskip("generated.lateral")
+    from generated import lateral
+
     M, A, _ = lateral.matrices(**load_aircraft("f104a").condition().lateral_parameters())
     roots = np.linalg.eigvals(np.linalg.solve(M, A))
     real = sorted(roots[np.abs(roots.imag) < 1e-9].real)

@@ -46,7 +46,8 @@ def test_sea_level_matches_cr2144_fc1():
 def test_agrees_with_ambiance(altitude_ft):
     # ambiance implements the same standard independently; its gas constant and unit
     # handling differ in the seventh digit, so 1e-5 relative.
-    ambiance = pytest.importorskip("ambiance")
+    import ambiance
+
     other = ambiance.Atmosphere(altitude_ft * FOOT)
     state = standard_atmosphere(altitude_ft)
     assert state.density * SLUG_PER_FT3 == pytest.approx(float(other.density[0]), rel=1e-5)

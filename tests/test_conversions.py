@@ -315,7 +315,8 @@ def test_priming_agrees_with_the_inverse_inertia_and_with_generated_priming():
     Ix, Iz, Ixz = 3582.0, 56669.0, 2658.0
     primed = primed_from_unprimed(d, Ix, Iz, Ixz)
     J = np.array([[Ix, -Ixz], [-Ixz, Iz]])
-    priming = pytest.importorskip("generated.priming")
+    from generated import priming
+
     for l_name, n_name in (("Lbeta", "Nbeta"), ("Lp", "Np"), ("Lda", "Nda")):
         # (ṗ, ṙ) = J⁻¹ (Ix·L, Iz·N) for unprimed L = L/Ix, N = N/Iz.
         expected = np.linalg.solve(J, [Ix * d[l_name], Iz * d[n_name]])
