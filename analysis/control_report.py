@@ -234,7 +234,7 @@ def stabilization_statement(rows: Sequence[Mapping[str, Any]]) -> str:
     >>> rows = [row | {"loops": "bare airframe"},
     ...         row | {"loops": "roll only", "spiral_stable": True},
     ...         row | {"loops": "roll", "all_stable": True}]
-    >>> "the spiral by `roll`" in stabilization_statement(rows)
+    >>> "the spiral is stabilised by `roll`" in stabilization_statement(rows)
     True
     """
     bare, *subsets = rows
@@ -245,14 +245,18 @@ def stabilization_statement(rows: Sequence[Mapping[str, Any]]) -> str:
     for r in single:
         name = r["loops"].removesuffix(" only")
         parts.append(f"With `{name}` alone: Dutch roll ζ = {r['dutch_roll_damping']:.3f} "
-                     f"({'stabilised' if r['dutch_roll_stable'] else 'still divergent'}), "
-                     f"spiral {'stabilised' if r['spiral_stable'] else 'still divergent'}.")
-    dr = [r["loops"].removesuffix(" only") for r in single if r["dutch_roll_stable"]]
-    sp = [r["loops"].removesuffix(" only") for r in single if r["spiral_stable"]]
-    parts.append(f"So the Dutch roll is stabilised by {', '.join(f'`{n}`' for n in dr) or 'no single loop'}"
-                 f" (the yaw damper is designed to place it at ζ = {DUTCH_ROLL_DAMPING}), and the"
-                 f" spiral by {', '.join(f'`{n}`' for n in sp) or 'no single loop'}; together"
-                 f" ({rows[-1]['loops']}) all poles are "
+                     f"({'stable' if r['dutch_roll_stable'] else 'divergent'}), spiral "
+                     f"{'stable' if r['spiral_stable'] else 'divergent'}.")
+
+    def by(mode: str) -> str:
+        if bare[f"{mode}_stable"]:
+            return "is stable on the bare airframe"
+        names = [f"`{r['loops'].removesuffix(' only')}`" for r in single if r[f"{mode}_stable"]]
+        return f"is stabilised by {', '.join(names)}" if names else "needs more than one loop"
+
+    parts.append(f"So the Dutch roll {by('dutch_roll')} (the yaw damper is designed to place "
+                 f"it at ζ = {DUTCH_ROLL_DAMPING}), and the spiral {by('spiral')}; with "
+                 f"{rows[-1]['loops']} closed all poles are "
                  f"{'in the left half plane' if rows[-1]['all_stable'] else 'NOT all stable'}.")
     return " ".join(parts)
 

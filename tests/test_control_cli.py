@@ -24,7 +24,7 @@ def test_json_per_loop_has_the_contract_keys(capsys):
         # integral action: zero errors (final-value theorem; 1e-9 rad for rounding)
         assert abs(record["steady_state_error_command"]) < 1e-9
         assert abs(record["steady_state_error_disturbance"]) < 1e-9
-    assert "spiral by `roll`" in report["stabilization_statement"]
+    assert "spiral is stabilised by `roll`" in report["stabilization_statement"]
 
 
 def test_out_writes_report_and_figures_atomically(tmp_path, capsys):
@@ -51,12 +51,14 @@ def test_user_mistakes_are_one_line_exit_2(argv, fragment, capsys):
     assert fragment in err and err.count("\n") == 1 and "Traceback" not in err
 
 
-@pytest.mark.xfail(reason="analysis.statespace.to_statespace uses the condition name 'M0.8' in "
-                          "the python-control system name, which may not contain '.'",
-                   raises=ValueError, strict=False)
 def test_lateral_only_condition_designs_lateral_loops_and_says_what_it_skipped(capsys):
-    assert main(["control", "f104a", "--condition", "M0.8", "--channel", "roll_hold",
-                 "--json"]) == 0
+    # CR-2144 via the reference file: M0.8 has lateral data only. Its bare Dutch roll and
+    # spiral, computed from those derivatives, are stable, so no loop may be credited.
+    assert main(["control", "f104a", "--condition", "M0.8", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["condition"] == "M0.8"
-    assert report["loops"]["roll_hold"]["closed_loop_stable"] is True
+    assert set(report["skipped"]) == {"theta_elevator", "theta_thrust", "pitch_hold",
+                                      "speed_hold", "lqr_pitch", "lqr_speed"}
+    assert all(r["model"] == "lateral" for r in report["loops"].values())
+    assert all(r["closed_loop_stable"] for r in report["loops"].values())
+    assert "Dutch roll is stable on the bare airframe" in report["stabilization_statement"]

@@ -170,5 +170,5 @@ def test_which_loop_stabilises_dutch_roll_and_spiral():
     assert rows["roll only"]["spiral_stable"]
     assert rows["yaw_damper + roll"]["all_stable"]
     statement = stabilization_statement(list(rows.values()))
-    assert "spiral by `roll`" in statement
+    assert "the spiral is stabilised by `roll`;" in statement
     assert "Dutch roll is stabilised by `yaw_damper`" in statement
