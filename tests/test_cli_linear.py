@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 
@@ -60,7 +61,9 @@ def test_tf_json_passes_its_checks(capsys):
     data = json.loads(capsys.readouterr().out)
     assert [c["passed"] for c in data["checks"]] == [True, True, True]
     assert data["denominator"][0] == {"kind": "s"}  # ψ integrates r: pole at the origin
-    assert data["gain"] == pytest.approx(0.266 / 0.99919, rel=1e-3)  # N'δa / cos θ0
+    # High-frequency gain of ψ/δa is N'δa / cos θ0 (ψ̇ = r / cos θ0; CR-2144 N'δa = 0.266,
+    # θ0 = 2.3°), exact up to rounding.
+    assert data["gain"] == pytest.approx(0.266 / math.cos(math.radians(2.3)), rel=1e-12)
 
 
 def test_user_mistakes_exit_2_with_one_line():

@@ -163,3 +163,21 @@ def test_every_transfer_function_the_program_builds_for_fc1_passes():
         assert (input_name, output) in analysis.families[family].checks
     frequency = [c for c in checks if c.name.startswith("factored")]
     assert max(c.error for c in frequency) < 1e-9
+
+
+def test_random_implicit_systems_pass_their_checks():
+    # Seeded random systems, n = 2..6, random mass matrix, states scaled by 1e-3..1e3 (as
+    # ft/s beside rad) and some b, c entries zeroed (relative degree > 1, like θ/δe).
+    rng = np.random.default_rng(1)
+    for _ in range(100):
+        n = int(rng.integers(2, 7))
+        scale = np.diag(10 ** rng.uniform(-3, 3, n))
+        A = rng.standard_normal((n, n)) @ scale
+        M = (np.eye(n) + 0.3 * rng.standard_normal((n, n))) @ scale
+        b = rng.standard_normal(n) * 10 ** rng.uniform(-4, 0)
+        c = rng.standard_normal(n)
+        if rng.random() < 0.5:
+            b[rng.integers(0, n)] = 0.0
+            c[rng.integers(0, n)] = 0.0
+        g = factor_channel(M, A, b, c, 0.0)
+        assert all(k.passed for k in check_channel(g, M, A, b, c, 0.0))
