@@ -162,3 +162,34 @@ def test_mode_table_reprs_for_notebooks():
     assert "rad/s" in html and "divergent" in html and "convergent" in html
     markdown = modes.to_markdown()
     assert "| dutch roll | 0.0720" in markdown and "± 2.094j | 2.096 | -0.0344 |" in markdown
+
+
+def test_content_naming_agrees_with_frequency_where_the_modes_are_well_separated():
+    # Seeded perturbations of the FC1 derivatives (×0.5..2). Where the textbook separation
+    # holds (short period ω > 3× phugoid ω; roll |λ| > 10× spiral |λ| with one complex pair),
+    # naming by frequency is unambiguous, and the eigenvector naming must agree with it.
+    rng = np.random.default_rng(5)
+    compared = 0
+    for _ in range(100):
+        M, A, _ = fc1.longitudinal()
+        A = A.copy()
+        A[:3, :2] *= rng.uniform(0.5, 2, (3, 2))
+        A[2, 2] *= rng.uniform(0.5, 2)
+        upper = sorted((e for e in np.linalg.eigvals(np.linalg.solve(M, A)) if e.imag > 0),
+                       key=abs)
+        if len(upper) == 2 and abs(upper[1]) > 3 * abs(upper[0]):
+            compared += 1
+            modes = identify_modes(M, A, fc1.LONGITUDINAL_STATES, fc1.V)
+            assert modes["short period"].natural_frequency == pytest.approx(abs(upper[1]))
+        M, A, _ = fc1.lateral()
+        A = A.copy()
+        A[1:3, :3] *= rng.uniform(0.5, 2, (2, 3))
+        roots = np.linalg.eigvals(A)
+        pairs = [e for e in roots if e.imag > 0]
+        reals = sorted((e.real for e in roots if e.imag == 0), key=abs)
+        if len(pairs) == 1 and len(reals) == 2 and abs(reals[1]) > 10 * abs(reals[0]):
+            compared += 1
+            modes = identify_modes(M, A, fc1.LATERAL_STATES, fc1.V)
+            assert modes["roll"].eigenvalues[0].real == pytest.approx(reals[1])
+            assert modes["dutch roll"].eigenvalues[0] == pytest.approx(pairs[0])
+    assert compared > 100  # most draws are conventional; the comparison is not vacuous
