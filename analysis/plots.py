@@ -19,8 +19,8 @@ from typing import Any
 
 import numpy as np
 
+from analysis.factored import FactoredTransferFunction
 from analysis.responses import Horizons, step_response
-from analysis.transfer import FactoredTransferFunction
 
 SYMBOLS = {"theta": "θ", "phi": "φ", "psi": "ψ", "beta": "β", "alpha": "α", "gamma": "γ",
            "delta_e": "δe", "delta_T": "δT", "delta_a": "δa", "delta_r": "δr", "q": "q",

@@ -15,16 +15,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from analysis.factored import FactoredTransferFunction
 from analysis.modes import ModeSet, identify_modes
 from analysis.residues import residue_of
 from analysis.responses import Horizons, choose_horizons
 from analysis.statespace import LinearModel, lateral_system, longitudinal_system
-from analysis.transfer import (
-    Check,
-    FactoredTransferFunction,
-    check_transfer_function,
-    transfer_function,
-)
+from analysis.transfer import Check, check_transfer_function, transfer_function
 
 # The seed report's Figure 1 channels, then the rate versions it actually plotted.
 SEED_CHANNELS = (("longitudinal", "delta_e", "theta"), ("longitudinal", "delta_T", "theta"),

@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from analysis.factored import FactoredTransferFunction
 from analysis.modes import ModeSet
-from analysis.transfer import FactoredTransferFunction
 
 
 def _fmt(x: float | None, digits: int = 4) -> str:

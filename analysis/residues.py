@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from analysis.transfer import FactoredTransferFunction
+from analysis.factored import FactoredTransferFunction
 
 FloatArray = npt.NDArray[np.float64]
 ComplexArray = npt.NDArray[np.complex128]
@@ -171,7 +171,7 @@ def residue_of(tf: FactoredTransferFunction) -> PartialFractions:
 
     Examples
     --------
-    >>> from analysis.transfer import Factor
+    >>> from analysis.factored import Factor
     >>> g = FactoredTransferFunction("u", "y", 3.0, (), (Factor("s"), Factor("real", 1.0)))
     >>> residue_of(g).r.real
     array([-3.,  3.])

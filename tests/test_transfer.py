@@ -10,14 +10,8 @@ import mpmath
 import numpy as np
 import pytest
 
-from analysis.transfer import (
-    Factor,
-    FactoredTransferFunction,
-    check_channel,
-    factor_channel,
-    factors_from_roots,
-    transmission_zeros,
-)
+from analysis.factored import Factor, FactoredTransferFunction, factors_from_roots
+from analysis.transfer import check_channel, factor_channel, transmission_zeros
 
 
 def _companion(numerator, denominator):
