@@ -396,7 +396,8 @@ def render_markdown(report: Mapping[str, Any]) -> str:
             f"| {name} | {r['family']} | {'yes' if r['closed_loop_stable'] else '**no**'} "
             f"| {_fmt(r['gain_margin_db'])} | {_fmt(r['lower_gain_margin_db'], none='none')} "
             f"| {_fmt(r['phase_margin_deg'])} | {_fmt(r['delay_margin_s'])} "
-            f"| {_fmt(r['rise_time_s'])} | {_fmt(r['settling_time_s'], none='> horizon')} "
+            f"| {_fmt(r['rise_time_s'], none='> horizon')} "
+            f"| {_fmt(r['settling_time_s'], none='> horizon')} "
             f"| {_fmt(r['overshoot_percent'])} "
             f"| {_small(r['steady_state_error_command'] * scale)} {unit} "
             f"| {_small(r['steady_state_error_disturbance'] * scale)} {unit} "
@@ -441,7 +442,8 @@ def render_markdown(report: Mapping[str, Any]) -> str:
                   "| gain crossover (rad/s) |"), "|---|---|---|---|---|---|"]
         for point, m in r["margins_per_loop"].items():
             lines.append(f"| {point} | {_fmt(m['gain_margin_db'])} "
-                         f"| {_fmt(m['lower_gain_margin_db'], none='none')} | {_fmt(m['phase_margin_deg'])} "
+                         f"| {_fmt(m['lower_gain_margin_db'], none='none')} "
+                         f"| {_fmt(m['phase_margin_deg'])} "
                          f"| {_fmt(m['delay_margin_s'])} | {_fmt(m['gain_crossover_rad_s'])} |")
         poles = ", ".join(_pole_text(p) for p in r["closed_loop_poles"]
                           if p[1] >= 0.0)

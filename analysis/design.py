@@ -4,8 +4,9 @@ Method (deterministic, no random starts):
 
 1. Loops are closed one at a time in the channel's design order, inner loops first; each
    PID loop is designed with the loops before it closed and the loops after it absent.
-2. A PID loop's gains (kp, ki, kd; PI loops kp, ki) minimise the ISTSE criterion
-   J = ∫ t²·e(t)² dt (Zhuang & Atherton, "Automatic tuning of optimum PID controllers",
+2. A PID loop's gains (kp, ki, kd; kp, ki for thrust; kp alone for a loop that commands
+   an inner loop, whose response already integrates: ψ̇ ≈ (g/V)·φ) minimise the ISTSE
+   criterion J = ∫ t²·e(t)² dt (Zhuang & Atherton, "Automatic tuning of optimum PID controllers",
    IEE Proc. D 140(3), 1993) summed over two responses: the error after a 1° (1 ft/s) step
    command and the output after a 1° (100 lbf) step disturbance at the loop's plant input.
    The t² weight and the disturbance term punish slow tails, which matter here because the
@@ -240,15 +241,20 @@ def _grid_starts(opened: AffineSystem, names: tuple[str, ...]) -> list[NDArray[n
 
 def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
                designed: Mapping[str, Gains]) -> Gains:
-    """Return the ISTSE-optimal PID (or PI) gains of feedback ``index`` of ``channel``.
+    """Return the ISTSE-optimal PID, PI or P gains of feedback ``index`` of ``channel``.
 
-    ``kd`` is designed when the loop is an attitude loop driving a surface; loops that drive
-    thrust or an inner loop's command are PI. Nelder–Mead works on gains scaled by the best
-    grid start, so one unit is the classical gain of that loop.
+    ``kd`` is designed when the loop is an attitude loop driving a surface; a loop that
+    drives thrust is PI; a loop that commands an inner loop is P (the inner loop's integrator
+    and the plant's ψ integration give it zero steady-state error). Nelder–Mead works on
+    gains scaled by the best grid start, so one unit is the classical gain of that loop.
     """
     f = channel.feedbacks[index]
-    with_derivative = f.drives in ("delta_e", "delta_a", "delta_r")
-    names = ("kp", "ki", "kd") if with_derivative else ("kp", "ki")
+    if f.drives in ("delta_e", "delta_a", "delta_r"):
+        names: tuple[str, ...] = ("kp", "ki", "kd")
+    elif f.drives in plant.input_labels:
+        names = ("kp", "ki")
+    else:
+        names = ("kp",)
     closed, opened = _loop_models(plant, channel, index, designed, names)
     disturbance = f.drives if f.drives in plant.input_labels else channel.disturbance
     start = min(_grid_starts(opened[0], names),

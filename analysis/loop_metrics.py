@@ -106,10 +106,20 @@ def step_metrics(closed_loop: ct.StateSpace, command: str, output: str,
     >>> m = step_metrics(ct.ss(g), "r", "y", 20.0)
     >>> round(m.rise_time_s, 2), m.overshoot_percent
     (2.2, 0.0)
+    >>> step_metrics(ct.ss(g), "r", "y", 1.0).rise_time_s   # not at 90 % after 1 s
+    nan
     """
     t = np.linspace(0.0, horizon, 4001)
-    info = ct.step_info(closed_loop[output, command], timepts=t,
-                        final_output=dc_gain(closed_loop, command, output))
+    sub = closed_loop[output, command]
+    final = dc_gain(closed_loop, command, output)
+    try:
+        info = ct.step_info(sub, timepts=t, final_output=final)
+    except IndexError:
+        # python-control cannot time a response that never reaches 90 % within the horizon:
+        # rise and settling time are then "longer than the horizon" (nan)
+        y = np.squeeze(ct.step_response(sub, timepts=t).outputs)
+        overshoot = max(0.0, 100.0 * (np.max(y) / final - 1.0))
+        return StepMetrics(np.nan, np.nan, float(overshoot))
     return StepMetrics(float(info["RiseTime"]), float(info["SettlingTime"]),
                        float(info["Overshoot"]))
 

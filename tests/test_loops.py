@@ -78,7 +78,8 @@ def test_integral_action_zero_error_to_command_by_final_value_theorem(name):
     # T(0) = −C·A⁻¹·B is exactly 1 with an integrator in the loop (rounding only: 1e-9).
     loop = fc1_loops()[name]
     assert dc_gain(loop.closed, loop.command, loop.output) == pytest.approx(1.0, abs=1e-9)
-    assert dc_gain(loop.closed, loop.command, f"{loop.output}_error") == pytest.approx(0.0, abs=1e-9)
+    error = dc_gain(loop.closed, loop.command, f"{loop.output}_error")
+    assert error == pytest.approx(0.0, abs=1e-9)
 
 
 @pytest.mark.parametrize("name", LOOP_NAMES)

@@ -41,7 +41,8 @@ def run(args: argparse.Namespace) -> int:
 
     aircraft = load_aircraft(args.aircraft)
     condition = aircraft.condition(args.condition)
-    where = f"{aircraft.path.name if aircraft.path else aircraft.name}: condition {condition.name!r}"
+    source = aircraft.path.name if aircraft.path else aircraft.name
+    where = f"{source}: condition {condition.name!r}"
     if args.channel:
         unknown = [n for n in args.channel if n not in LOOP_NAMES]
         if unknown:
