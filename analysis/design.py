@@ -18,8 +18,10 @@ Method (deterministic, no random starts):
    inner loop's (with this loop closed); all closed-loop poles left of −0.002 1/s.
    Nelder–Mead on gains scaled by its start, the best of a fixed grid of classical PID
    starts (crossover ω_c, |kp| = 1/|G(jω_c)|, |ki| = |kp|·ω_c/4, |kd| = |kp|/(2ω_c), every
-   sign pattern), at most 400 iterations. States that no loop feeds back (ψ while only
-   the inner loops exist) are left out of that loop's design model.
+   sign pattern), at most 400 iterations; if that ends infeasible, a seeded differential
+   evolution over signed log-gains (60 generations) and a second Nelder–Mead polish.
+   States that no loop feeds back (ψ while only the inner loops exist) are left out of
+   that loop's design model.
 3. A washout yaw damper's gain is the smallest that puts the Dutch-roll pair at damping
    ratio 0.3 (dominant-pole placement on ζ), found by bisection; washout time 1 s.
 
@@ -52,6 +54,7 @@ DUTCH_ROLL_DAMPING = 0.3
 WASHOUT_TIME = 1.0  # s
 DERIVATIVE_FILTER = 0.05  # s, the derivative filter time constant tf
 MAX_ITERATIONS = 400
+GLOBAL_GENERATIONS = 60  # differential-evolution generations of the fallback stage
 #: Step sizes of the design criterion (plant units), the same as the report's steps.
 DESIGN_STEPS: Mapping[str, float] = {
     "theta": DEG, "phi": DEG, "psi": DEG, "u": 1.0,
@@ -269,7 +272,36 @@ def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
     result = scipy.optimize.minimize(cost, z0, method="Nelder-Mead",
                                      options={"maxiter": MAX_ITERATIONS, "xatol": 1e-5,
                                               "fatol": 1e-7, "initial_simplex": simplex})
-    return _partial_gains(channel, index, designed, names, result.x * scale)[f.name]
+    best = result.x * scale
+    if not _meets_constraints(best, closed, opened):
+        # Global stage, only when the local search ends infeasible: differential evolution
+        # (seeded, hence deterministic) over signed log-gains |g_k| ∈ scale_k·[1e-3, 1e3],
+        # then the same Nelder–Mead polish; the better of the two designs is kept.
+        def signed(z: NDArray[np.float64]) -> NDArray[np.float64]:
+            return np.sign(z) * 10.0 ** (np.abs(z) - 3.0)
+
+        found = scipy.optimize.differential_evolution(
+            lambda z: cost(signed(z)), [(-6.0, 6.0)] * len(names), seed=0,
+            maxiter=GLOBAL_GENERATIONS, popsize=20, tol=1e-8, polish=False)
+        polished = scipy.optimize.minimize(cost, signed(found.x), method="Nelder-Mead",
+                                           options={"maxiter": MAX_ITERATIONS, "xatol": 1e-5,
+                                                    "fatol": 1e-7})
+        if polished.fun < result.fun:
+            best = polished.x * scale
+    return _partial_gains(channel, index, designed, names, best)[f.name]
+
+
+def _meets_constraints(g: NDArray[np.float64], closed: AffineSystem,
+                       opened: Sequence[AffineSystem]) -> bool:
+    """True if ``g`` satisfies the stability bound and every margin constraint."""
+    if np.max(np.linalg.eigvals(closed.at(g)[0]).real) >= STABILITY_ABSCISSA:
+        return False
+    for loop in opened:
+        oa, ob, oc, od = loop.at(g)
+        upper, lower, pm = sweep_margins(oa, ob, -oc, -od)
+        if upper < GAIN_MARGIN_DB or lower > -GAIN_MARGIN_DB or pm < PHASE_MARGIN_DEG:
+            return False
+    return True
 
 
 def _dutch_roll_damping(a: NDArray[np.float64], frequency: float) -> float:

@@ -173,7 +173,8 @@ class LoopEvaluation:
     Steady-state errors are in plant units for the given step sizes: the command error is
     ``step − y(∞)`` after a command step, the disturbance error is ``y(∞)`` after a step at
     the plant input with no command; ``*_fvt`` from the DC gain (final-value theorem),
-    ``*_simulated`` from the last sample of a ``forced_response`` over ``horizon``.
+    ``*_simulated`` from the last sample of a ``forced_response`` over ``horizon`` or 16
+    time constants of the slowest pole, whichever is longer.
     """
 
     poles: NDArray[np.complex128]
@@ -223,10 +224,13 @@ def evaluate_loop(closed_loop: ct.StateSpace, opened: dict[str, ct.StateSpace], 
     stable = bool(np.all(poles.real < 0.0))
     margins = {name: loop_margins(-g) for name, g in opened.items()}
     step = step_metrics(closed_loop, command, output, horizon)
+    # simulate long enough for the slowest stable mode to decay (16 time constants)
+    settle = 16.0 / float(np.min(np.abs(poles.real))) if stable else horizon
+    t_end = max(horizon, settle)
     return LoopEvaluation(
         poles, stable, margins, step,
         command_step * (1.0 - dc_gain(closed_loop, command, output)),
-        command_step * (1.0 - simulated_final_value(closed_loop, command, output, horizon)),
+        command_step * (1.0 - simulated_final_value(closed_loop, command, output, t_end)),
         disturbance_step * dc_gain(closed_loop, disturbance, output),
-        disturbance_step * simulated_final_value(closed_loop, disturbance, output, horizon),
+        disturbance_step * simulated_final_value(closed_loop, disturbance, output, t_end),
     )

@@ -24,6 +24,8 @@ def test_json_per_loop_has_the_contract_keys(capsys):
         # integral action: zero errors (final-value theorem; 1e-9 rad for rounding)
         assert abs(record["steady_state_error_command"]) < 1e-9
         assert abs(record["steady_state_error_disturbance"]) < 1e-9
+        # the same by simulation over 16 slowest time constants (residue e^-16 of the step)
+        assert abs(record["steady_state_error_command_simulated"]) < 1e-5 * record["command_step"]
     assert "spiral is stabilised by `roll`" in report["stabilization_statement"]
 
 

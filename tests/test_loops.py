@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import control as ct
 import numpy as np
 import pytest
 from control_fixtures import fc1_loops, fc1_models, lateral_plant, longitudinal_plant
 
 from analysis.control_report import LOOP_NAMES
-from analysis.loop_metrics import dc_gain, simulated_final_value
+from analysis.loop_metrics import dc_gain
 from analysis.loops import (
     Feedback,
     Gains,
@@ -67,9 +68,10 @@ def test_closed_loop_signals_are_named():
 
 
 def _horizon(loop) -> float:
-    # twelve time constants of the slowest closed-loop pole: its residue has decayed by
-    # e^-12 ≈ 6e-6, so the simulated final value is within ~1e-5 of the limit
-    return 12.0 / float(np.min(np.abs(loop.evaluation.poles.real)))
+    # sixteen time constants of the slowest closed-loop pole: its residue has decayed by
+    # e^-16 ≈ 1e-7 (a factor 16 more for a repeated pole), so the last sample is within
+    # ~1e-5 of the limit relative to the response's peak
+    return 16.0 / float(np.min(np.abs(loop.evaluation.poles.real)))
 
 
 @pytest.mark.parametrize("name", LOOP_NAMES)
@@ -88,16 +90,24 @@ def test_integral_action_rejects_plant_input_disturbance_by_final_value_theorem(
     assert dc_gain(loop.closed, loop.disturbance, loop.output) == pytest.approx(0.0, abs=1e-9)
 
 
+def _simulated(loop, inp: str) -> tuple[float, float]:
+    """(last sample, peak |y|) of the output after a unit step in ``inp``."""
+    t = np.linspace(0.0, _horizon(loop), 4001)
+    y = np.squeeze(ct.forced_response(loop.closed[loop.output, inp], timepts=t,
+                                      inputs=np.ones_like(t)).outputs)
+    return float(y[-1]), float(np.max(np.abs(y)))
+
+
 @pytest.mark.parametrize("name", LOOP_NAMES)
 def test_integral_action_by_simulation(name):
-    # Second route: simulate a unit step for 12 slowest time constants (see _horizon);
-    # tolerance 1e-4 covers the e^-12 residue times modal gains of up to ~10.
+    # Second route: simulate a unit step for 16 slowest time constants (see _horizon); the
+    # exact (matrix-exponential) discretisation of a constant input makes the step size
+    # irrelevant. Tolerance 1e-4 of the peak response covers the decayed residue.
     loop = fc1_loops()[name]
-    t_end = _horizon(loop)
-    assert simulated_final_value(loop.closed, loop.command, loop.output, t_end) == \
-        pytest.approx(1.0, abs=1e-4)
-    assert simulated_final_value(loop.closed, loop.disturbance, loop.output, t_end) == \
-        pytest.approx(0.0, abs=1e-4)
+    final, peak = _simulated(loop, loop.command)
+    assert final == pytest.approx(1.0, abs=1e-4 * peak)
+    final, peak = _simulated(loop, loop.disturbance)
+    assert abs(final) <= 1e-4 * peak
 
 
 def test_output_disturbance_is_rejected_at_the_measurement():
