@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -11,11 +12,11 @@ from analysis.errors import SmallpertError
 
 # Sub-command modules under analysis.commands, in the order ``smallpert --help`` lists them.
 COMMAND_MODULES: tuple[str, ...] = (
-    "derive",
+    "analyze", "modes", "tf",
     "data",
     "trim", "linearize", "validity",
-    "analyze", "modes", "tf",
     "control",
+    "derive",
 )
 
 
@@ -39,6 +40,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SmallpertError as error:
         print(f"smallpert {args.command}: error: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # The reader went away (``smallpert modes f104a | head``): not an error of ours.
+        # Point stdout at devnull so that the interpreter's final flush stays quiet.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
 
 
 if __name__ == "__main__":
