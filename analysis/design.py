@@ -60,7 +60,7 @@ DESIGN_STEPS: Mapping[str, float] = {
     "theta": DEG, "phi": DEG, "psi": DEG, "u": 1.0,
     "delta_e": DEG, "delta_a": DEG, "delta_r": DEG, "delta_T": 100.0,
 }
-PENALTY = 1e4  # weight of a squared relative margin shortfall
+PENALTY = 1e6  # weight of a squared relative margin shortfall
 
 
 @dataclass(frozen=True)
@@ -211,14 +211,16 @@ def _penalised_cost(g: NDArray[np.float64], closed: AffineSystem,
     ratio = DESIGN_STEPS[disturbance] / DESIGN_STEPS[f.measured]
     cost = np.log(time_weighted_ise(a, b[:, [r]], c[[e], :], d[[e], [r]])
                   + ratio**2 * time_weighted_ise(a, b[:, [j]], c[[e], :], d[[e], [j]]))
-    for loop in opened:
+    for k, loop in enumerate(opened):
         oa, ob, oc, od = loop.at(g)
-        # L = −G at the break point; aim slightly above the requirements so that the
-        # reported margins (exact crossings) meet them
+        # L = −G at the break point. At this loop's own break aim slightly above the
+        # requirements (headroom for the loops closed around it later); at the inner
+        # loops' breaks only the grid's interpolation error is allowed for.
+        gm_aim, pm_aim = (0.1, 0.5) if k == 0 else (0.02, 0.05)
         upper, lower, pm = sweep_margins(oa, ob, -oc, -od)
-        cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + 0.1 - upper) / GAIN_MARGIN_DB) ** 2
-        cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + 0.1 + lower) / GAIN_MARGIN_DB) ** 2
-        cost += PENALTY * (max(0.0, PHASE_MARGIN_DEG + 0.5 - pm) / PHASE_MARGIN_DEG) ** 2
+        cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + gm_aim - upper) / GAIN_MARGIN_DB) ** 2
+        cost += PENALTY * (max(0.0, GAIN_MARGIN_DB + gm_aim + lower) / GAIN_MARGIN_DB) ** 2
+        cost += PENALTY * (max(0.0, PHASE_MARGIN_DEG + pm_aim - pm) / PHASE_MARGIN_DEG) ** 2
     return float(cost)
 
 
