@@ -10,13 +10,15 @@ The sign of each feedback makes positive gains raise the measured output, from t
 controls derivatives at F-104A FC1 (CR-2144, reference table): M_δe < 0 (trailing edge down
 pitches nose down), L'_δa > 0, N'_δr < 0, L'_δr > 0 (the rudder's direct rolling moment,
 which acts before the sideslip-induced opposite roll), and more thrust makes the aircraft
-climb (θ/δT has a positive DC gain).
+climb (θ/δT has a positive DC gain). The design searches every sign pattern of the gains,
+so a loop through a non-minimum-phase path (φ by rudder) may still come out with negative
+gains; the sign only fixes the convention.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -75,7 +77,6 @@ class Channel:
     disturbance_step: float = 1.0 * DEG
     horizon: float = 20.0
     family: str = "seed"
-    notes: tuple[str, ...] = field(default=())
 
     def feedback(self, name: str) -> Feedback:
         """Return the feedback path called ``name``."""

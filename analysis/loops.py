@@ -60,7 +60,7 @@ class Feedback:
         Plant input it commands through an actuator (``"delta_a"``), or the measured signal
         of an inner loop whose command it sets (``"phi"`` makes it drive ``phi_ref``).
     sign : float
-        +1 or −1, so that positive controller gains raise ``measured`` (see
+        +1 or −1, the convention that positive controller gains raise ``measured`` (see
         :mod:`analysis.channels` for the physical reason of each sign).
     law : str
         ``"pid"`` (tracks ``measured_ref``) or ``"washout"`` (rate damper, no command).

@@ -115,3 +115,35 @@ def test_output_disturbance_is_rejected_at_the_measurement():
     # measurement θ + d equals the zero command (final-value theorem, exact up to rounding).
     loop = fc1_loops()["theta_elevator"]
     assert dc_gain(loop.closed, "d_theta", "theta") == pytest.approx(-1.0, abs=1e-9)
+
+
+def _initial_direction(plant, measured: str, input_name: str) -> float:
+    """Sign of the first nonzero Markov parameter C·A^k·B: how the output starts to move."""
+    c = plant.C[list(plant.output_labels).index(measured)]
+    b = plant.B[:, list(plant.input_labels).index(input_name)]
+    for k in range(plant.nstates):
+        m = c @ np.linalg.matrix_power(plant.A, k) @ b
+        if abs(m) > 1e-12:
+            return float(np.sign(m))
+    raise AssertionError("no path from input to output")
+
+
+def test_feedback_signs_follow_the_plant():
+    # The documented sign convention (analysis.channels): a positive surface step starts the
+    # measured output moving in the direction of the sign (CR-2144 control derivatives:
+    # M_δe < 0, L'_δa > 0, N'_δr < 0, L'_δr > 0); more thrust raises θ in steady state.
+    # The washout damper feeds +sign·r back (no minus, no command), so it opposes r when
+    # sign is minus the initial direction of r after a rudder step.
+    from analysis.channels import CHANNELS
+
+    plants = {"longitudinal": longitudinal_plant(), "lateral": lateral_plant()}
+    for channel in CHANNELS:
+        for f in channel.feedbacks:
+            plant = plants[channel.model]
+            if f.drives == "delta_T":
+                sub = plant[f.measured, "delta_T"]
+                assert np.sign(float(np.real(sub.dcgain()))) == f.sign, (channel.name, f.name)
+            elif f.drives in plant.input_labels:
+                expected = -f.sign if f.law == "washout" else f.sign
+                assert _initial_direction(plant, f.measured, f.drives) == expected, \
+                    (channel.name, f.name)
