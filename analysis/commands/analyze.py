@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from analysis.commands import add_aircraft_arguments, selected_condition
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -12,10 +14,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Modes, factored transfer functions with consistency checks, residues, "
                     "step responses, pole-zero map and Bode plots, written into DIR.",
     )
-    parser.add_argument("aircraft", metavar="AIRCRAFT", nargs="?", default="f104a",
-                        help="built-in aircraft name or path to a TOML file (default: f104a)")
-    parser.add_argument("--condition", metavar="C", default=None,
-                        help="flight condition name (default: the file's first)")
+    add_aircraft_arguments(parser, default="f104a")
     parser.add_argument("--out", metavar="DIR", default="smallpert-report",
                         help="output directory (default: ./smallpert-report)")
     parser.add_argument("--no-figures", action="store_true",
@@ -26,11 +25,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     import sys
 
-    from analysis.aircraft import load_aircraft
     from analysis.report import analyze_condition, divergence_statement, write_report
 
-    aircraft = load_aircraft(args.aircraft)
-    condition = aircraft.condition(args.condition)
+    aircraft, condition = selected_condition(args)
     analysis = analyze_condition(aircraft, condition)
     for reason in analysis.omitted.values():
         print(f"smallpert analyze: {reason}", file=sys.stderr)

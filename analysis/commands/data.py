@@ -6,6 +6,8 @@ import argparse
 import json
 import math
 
+from analysis.commands import add_aircraft_arguments
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -19,9 +21,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "show", help="dimensional derivatives, mass properties and trim, with units",
         description="Print a condition's canonical dimensional derivatives (converted when "
                     "the file holds dimensionless ones), mass properties and trim.")
-    show.add_argument("aircraft", metavar="AIRCRAFT",
-                      help="built-in name (e.g. f104a) or path to an aircraft TOML file")
-    show.add_argument("--condition", metavar="C", help="flight condition (default: the first)")
+    add_aircraft_arguments(show)
     show.add_argument("--json", action="store_true", help="print JSON instead of text")
     show.set_defaults(func=run_show)
     check = actions.add_parser(

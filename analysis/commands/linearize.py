@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 
+from analysis.commands import add_aircraft_arguments, selected_condition
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -16,9 +18,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "python-control's finite-difference linearize, and print the largest "
                     "differences.",
     )
-    parser.add_argument("aircraft", metavar="AIRCRAFT",
-                        help="built-in name (e.g. f104a) or path to an aircraft TOML file")
-    parser.add_argument("--condition", metavar="C", help="flight condition (default: the first)")
+    add_aircraft_arguments(parser)
     parser.add_argument("--compare", action="store_true",
                         help="compare AD, symbolic and finite-difference linearisations")
     parser.add_argument("--eps", type=float, default=1e-6,
@@ -37,12 +37,11 @@ def _format_matrix(name: str, matrix, rows, columns) -> list[str]:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from analysis.aircraft import load_aircraft
     from analysis.linearize import compare_linearizations, linearize
     from analysis.trim import trim_condition
 
-    aircraft = load_aircraft(args.aircraft)
-    trim = trim_condition(aircraft, aircraft.condition(args.condition))
+    aircraft, condition = selected_condition(args)
+    trim = trim_condition(aircraft, condition)
     if not args.compare:
         lin = linearize(trim)
         A, B = lin.explicit()

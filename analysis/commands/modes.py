@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from analysis.commands import add_aircraft_arguments, selected_condition
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -12,10 +14,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Eigenvalues of the small-perturbation models, named by eigenvector "
                     "content, with natural frequency, damping ratio and time constant.",
     )
-    parser.add_argument("aircraft", metavar="AIRCRAFT",
-                        help="built-in aircraft name (e.g. f104a) or path to a TOML file")
-    parser.add_argument("--condition", metavar="C", default=None,
-                        help="flight condition name (default: the file's first)")
+    add_aircraft_arguments(parser)
     parser.add_argument("--json", action="store_true",
                         help='print {"longitudinal": [MODE, ...], "lateral": [MODE, ...]}')
     parser.add_argument("--extended", action="store_true",
@@ -27,12 +26,10 @@ def run(args: argparse.Namespace) -> int:
     import json
     import sys
 
-    from analysis.aircraft import load_aircraft
     from analysis.modes import identify_modes
     from analysis.statespace import lateral_system, longitudinal_system
 
-    aircraft = load_aircraft(args.aircraft)
-    condition = aircraft.condition(args.condition)
+    aircraft, condition = selected_condition(args)
     result = {}
     for family, build in (("longitudinal", longitudinal_system), ("lateral", lateral_system)):
         if not getattr(condition, f"has_{family}"):

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from analysis.commands import add_aircraft_arguments, selected_condition
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -12,10 +14,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Transfer function of one channel from eigenvalue poles and transmission "
                     "zeros, with the consistency checks (poles, DC gain, frequency response).",
     )
-    parser.add_argument("aircraft", metavar="AIRCRAFT",
-                        help="built-in aircraft name (e.g. f104a) or path to a TOML file")
-    parser.add_argument("--condition", metavar="C", default=None,
-                        help="flight condition name (default: the file's first)")
+    add_aircraft_arguments(parser)
     parser.add_argument("--input", required=True, metavar="X",
                         help="input: delta_e, delta_T, delta_a or delta_r")
     parser.add_argument("--output", required=True, metavar="Y",
@@ -28,13 +27,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     import json
 
-    from analysis.aircraft import load_aircraft
     from analysis.errors import SmallpertError
     from analysis.statespace import lateral_system, longitudinal_system
     from analysis.transfer import check_transfer_function, transfer_function
 
-    aircraft = load_aircraft(args.aircraft)
-    condition = aircraft.condition(args.condition)
+    aircraft, condition = selected_condition(args)
     families = {"longitudinal": ("delta_e", "delta_T"), "lateral": ("delta_a", "delta_r")}
     family = next((f for f, inputs in families.items() if args.input in inputs), None)
     if family is None:

@@ -6,6 +6,8 @@ import argparse
 import json
 import math
 
+from analysis.commands import add_aircraft_arguments, selected_condition
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -16,9 +18,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "sideslip with --beta. Defaults: the condition's airspeed, density and "
                     "flight-path angle.",
     )
-    parser.add_argument("aircraft", metavar="AIRCRAFT",
-                        help="built-in name (e.g. f104a) or path to an aircraft TOML file")
-    parser.add_argument("--condition", metavar="C", help="flight condition (default: the first)")
+    add_aircraft_arguments(parser)
     parser.add_argument("--airspeed", type=float, metavar="FT_S", help="true airspeed, ft/s")
     parser.add_argument("--altitude", type=float, metavar="FT",
                         help="altitude, ft: density from the 1976 standard atmosphere "
@@ -36,11 +36,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def trim_from_arguments(args: argparse.Namespace):
     """The :class:`analysis.trim.TrimResult` the command-line arguments ask for."""
-    from analysis.aircraft import load_aircraft
     from analysis.trim import TrimLimits, trim_condition
 
-    aircraft = load_aircraft(args.aircraft)
-    condition = aircraft.condition(args.condition)
+    aircraft, condition = selected_condition(args)
     options = {"altitude": args.altitude, "turn_rate": math.radians(args.turn_rate),
                "beta": math.radians(args.beta)}
     if args.airspeed is not None:

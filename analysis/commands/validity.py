@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 
+from analysis.commands import add_aircraft_arguments, selected_condition
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -15,21 +17,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "the linear model's peak error per output and, with --out, write "
                     "validity.png, validity.svg and validity.md there.",
     )
-    parser.add_argument("aircraft", metavar="AIRCRAFT",
-                        help="built-in name (e.g. f104a) or path to an aircraft TOML file")
-    parser.add_argument("--condition", metavar="C", help="flight condition (default: the first)")
+    add_aircraft_arguments(parser)
     parser.add_argument("--out", metavar="DIR", help="directory for the figure and table")
     parser.add_argument("--json", action="store_true", help="print JSON instead of text")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from analysis.aircraft import load_aircraft
     from analysis.trim import trim_condition
     from analysis.validity import amplitude_study, error_table, markdown_table, write_study
 
-    aircraft = load_aircraft(args.aircraft)
-    trim = trim_condition(aircraft, aircraft.condition(args.condition))
+    aircraft, condition = selected_condition(args)
+    trim = trim_condition(aircraft, condition)
     study = amplitude_study(trim)
     rows = error_table(study)
     written = [] if args.out is None else [str(p) for p in write_study(trim, args.out, study)]
