@@ -53,6 +53,15 @@ def test_user_mistakes_are_one_line_exit_2(argv, fragment, capsys):
     assert fragment in err and err.count("\n") == 1 and "Traceback" not in err
 
 
+def test_unwritable_out_is_one_line_exit_2(tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a directory")
+    assert main(["control", "f104a", "--channel", "theta_elevator",
+                 "--out", str(blocker / "report")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot write the report" in err and err.count("\n") == 1
+
+
 def test_lateral_only_condition_designs_lateral_loops_and_says_what_it_skipped(capsys):
     # CR-2144 via the reference file: M0.8 has lateral data only. Its bare Dutch roll and
     # spiral, computed from those derivatives, are stable, so no loop may be credited.

@@ -74,7 +74,11 @@ def run(args: argparse.Namespace) -> int:
         if missing:
             report["skipped"] = {n: f"no {family(n)} data" for n in missing}
         if args.out:
-            write_report(report, loops, Path(args.out))
+            try:
+                write_report(report, loops, Path(args.out))
+            except OSError as error:
+                raise SmallpertError(f"--out {args.out}: cannot write the report: "
+                                     f"{error.strerror or error}") from None
     if args.json:
         json.dump(report, sys.stdout, indent=2)
         sys.stdout.write("\n")
