@@ -35,6 +35,11 @@ def test_out_writes_report_and_figures_atomically(tmp_path, capsys):
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == ["control.json", "control.md", "figure2_command.png",
                      "figure3_disturbance.png", "figure4_error.png"]  # no temp files left
+    def reject(constant):
+        raise AssertionError(f"non-standard JSON constant {constant}")
+
+    # strict JSON: no NaN or Infinity (no crossing is null)
+    json.loads((tmp_path / "control.json").read_text(), parse_constant=reject)
     markdown = (tmp_path / "control.md").read_text()
     assert "| theta_elevator | seed | yes |" in markdown
     for png in names[2:]:
