@@ -20,7 +20,7 @@ from derivation.emit_numpy import numpy_module, package_init, priming_module
 from derivation.emit_octave import octave_function
 from derivation.force_model import ForceModel
 from derivation.forms import forms, priming_relations
-from derivation.perturbation import expand_first_order, setting
+from derivation.perturbation import expansion
 
 GENERATED = Path(__file__).resolve().parent.parent / "generated"
 FIX_COMMAND = "smallpert derive"
@@ -32,7 +32,7 @@ def render(model: ForceModel | None = None) -> dict[str, str]:
     model = model or ForceModel()
     all_forms = forms(model)
     prime, unprime, _symbols = priming_relations()
-    s = setting(model)
+    s, steps = expansion(model)
     files: dict[str, str] = {}
     for form in all_forms:
         files[f"{form.name}.py"] = numpy_module(form)
@@ -41,7 +41,7 @@ def render(model: ForceModel | None = None) -> dict[str, str]:
     files["priming.py"] = priming_module(prime, unprime)
     files["casadi_models.py"] = casadi_module(all_forms)
     files["latex/nonlinear.tex"] = nonlinear_tex()
-    files["latex/perturbation.tex"] = perturbation_tex(s, expand_first_order(s))
+    files["latex/perturbation.tex"] = perturbation_tex(s, steps)
     files["latex/derivation.tex"] = handout_tex(all_forms)
     modules = tuple(sorted(name[:-3] for name in files if name.endswith(".py")))
     files["__init__.py"] = package_init(modules)

@@ -13,7 +13,7 @@ from sympy.printing.pycode import PythonCodePrinter
 from derivation.codegen import banner, eliminate_common, nonzero_entries
 from derivation.forms import Form
 from derivation.names import FORCES, MASS_PROPERTIES, MOMENTS, NONLINEAR_STATES
-from derivation.rigid_body import implicit_form, residuals, rigid_body_symbols
+from derivation.rigid_body import nonlinear_implicit
 
 INDENT = "    "
 
@@ -62,8 +62,7 @@ def _unpack(vector: str, names: tuple[str, ...]) -> list[str]:
 
 
 def _rigid_body_functions(printer: CasadiPrinter) -> str:
-    s = rigid_body_symbols()
-    E, f = implicit_form(s, residuals(s))
+    s, E, f = nonlinear_implicit()
     groups = {
         "x": tuple(q.name for q in NONLINEAR_STATES),
         "forces": tuple(q.name for q in FORCES),
@@ -106,7 +105,7 @@ def casadi_module(forms: tuple[Form, ...]) -> str:
     parameters = "\n".join(f"{INDENT}{f.name!r}: {f.parameters!r}," for f in forms)
     functions = "\n\n".join(_form_function(f, printer) for f in forms)
     states = tuple(q.name for q in NONLINEAR_STATES)
-    return f'''"""CasADi functions of the small-perturbation forms and of the nonlinear 6-DOF equations."""
+    return f'''"""CasADi functions: the small-perturbation forms and the 6-DOF equations."""
 {banner("derivation.emit_casadi")}
 import casadi
 

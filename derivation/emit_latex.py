@@ -16,7 +16,7 @@ from derivation.perturbation import (
     matrices_from_linear,
     perturbation_symbols,
 )
-from derivation.rigid_body import implicit_form, residuals, rigid_body_symbols
+from derivation.rigid_body import nonlinear_implicit
 
 ROW_TITLES = (
     "x-force", "y-force", "z-force", "rolling moment", "pitching moment", "yawing moment",
@@ -39,8 +39,7 @@ def _equation_rows(lhs: sp.Matrix, rhs: sp.Matrix, names: dict) -> str:
 
 def nonlinear_tex() -> str:
     """The twelve nonlinear equations as E(x)·ẋ = f(x, F, G), one row each."""
-    s = rigid_body_symbols()
-    E, f = implicit_form(s, residuals(s))
+    s, E, f = nonlinear_implicit()
     lhs = (E * s.state_rate).applyfunc(sp.expand)
     names = latex_names(lhs, f)
     return (_header("derivation.rigid_body", "Nonlinear rigid-body equations, body axes")
@@ -70,7 +69,7 @@ def perturbation_tex(setting: Setting, steps: ExpansionSteps) -> str:
         + _equation_rows(steps.zeroth_order, zero, names)
         + "% whose solution (the trim equations) is\n"
         + f"\\[ {trim} \\]\n"
-        + "% The terms of order epsilon^1, with the trim equations substituted, rates on the left:\n"
+        + "% The terms of order epsilon^1, trim equations substituted, rates on the left:\n"
         + _equation_rows((E * dxdot).applyfunc(sp.expand), (A * dx + B * du).applyfunc(sp.expand),
                          names)
     )

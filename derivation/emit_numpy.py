@@ -87,7 +87,7 @@ def priming_module(prime: sp.Matrix, unprime: sp.Matrix) -> str:
                      f"{printer.doprint(reduced[1])})")
         return f'def {name}({args}):\n{INDENT}"""{doc}"""\n' + "\n".join(lines) + "\n"
 
-    return f'''"""Primed lateral derivatives (CR-2144), derived by solving the roll-yaw inertia coupling.
+    return f'''"""Primed lateral derivatives (CR-2144), from solving the roll-yaw inertia coupling.
 
 L' = (L + (Ixz/Ix)·N)·G and N' = (N + (Ixz/Iz)·L)·G with G = 1/(1 − Ixz²/(Ix·Iz)), for
 L = (1/Ix)·∂L/∂x and N = (1/Iz)·∂N/∂x of any lateral variable x; body-axis inertias.

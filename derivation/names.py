@@ -105,7 +105,8 @@ def _derivatives(force: str, unit_of: dict[str, str], latex_force: str,
 
 _LONGITUDINAL_VARIABLES = (
     ("u", "u", "ft/s of u"), ("w", "w", "ft/s of w"), ("wdot", r"\dot{w}", "ft/s^2 of wdot"),
-    ("udot", r"\dot{u}", "ft/s^2 of udot"), ("q", "q", "rad/s of q"), ("de", r"\delta_e", "rad of elevator"),
+    ("udot", r"\dot{u}", "ft/s^2 of udot"), ("q", "q", "rad/s of q"),
+    ("de", r"\delta_e", "rad of elevator"),
     ("dT", r"\delta_T", "lbf of thrust"),
 )
 _FORCE_UNITS = {"u": "1/s", "w": "1/s", "wdot": "1", "udot": "1", "q": "ft/(s*rad)",

@@ -17,6 +17,7 @@ equations X0 = m·g·sin θ0, Z0 = −m·g·cos θ0, Y0 = L0 = M0 = N0 = 0.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
 
@@ -104,14 +105,14 @@ def expand_first_order(s: Setting) -> ExpansionSteps:
         substitution[control] = eps * du[i]
     substituted = s.residual.xreplace(substitution)
 
-    zeroth = substituted.subs(eps, 0).applyfunc(sp.expand)
+    zeroth = substituted.xreplace({eps: sp.Integer(0)}).applyfunc(sp.expand)
     unknowns = [s.reference[n] for n in REFERENCE_FORCE_NAMES + REFERENCE_RATE_NAMES]
     solution = sp.solve(list(zeroth), unknowns, dict=True)
     if len(solution) != 1:
         raise ValueError("the zeroth-order (trim) equations do not have a unique solution")
     trim = {k: solution[0][k] for k in unknowns}
 
-    first = substituted.diff(eps).subs(eps, 0).applyfunc(sp.expand)
+    first = substituted.diff(eps).xreplace({eps: sp.Integer(0)}).applyfunc(sp.expand)
     linear = first.subs(trim).applyfunc(sp.expand)
     return ExpansionSteps(eps, substituted, zeroth, trim, first, linear)
 
@@ -146,7 +147,17 @@ def jacobian_linearization(s: Setting) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]
     return E, A, B
 
 
+@lru_cache(maxsize=8)
+def expansion(model: ForceModel) -> tuple[Setting, ExpansionSteps]:
+    """The setting of ``model`` and its route-(a) expansion, computed once per model.
+
+    Callers must not modify the returned matrices.
+    """
+    s = setting(model)
+    return s, expand_first_order(s)
+
+
 def full_linear_system(model: ForceModel | None = None) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
     """The coupled 12-state linear system (route (a)), rows as in :func:`residuals`."""
-    s = setting(model)
-    return matrices_from_linear(s, expand_first_order(s).linear)
+    s, steps = expansion(model or ForceModel())
+    return matrices_from_linear(s, steps.linear)

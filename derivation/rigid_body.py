@@ -18,6 +18,7 @@ The equations are written in implicit residual form ``E(x)·ẋ − f(x, F, G) =
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
 
@@ -150,5 +151,16 @@ def implicit_form(symbols: RigidBodySymbols, residual: sp.Matrix) -> tuple[sp.Ma
     f the residual at zero rates, negated. E is never inverted symbolically.
     """
     E = residual.jacobian(symbols.state_rate)
-    f = -residual.subs({s: 0 for s in symbols.state_rate})
+    f = -residual.xreplace({s: sp.Integer(0) for s in symbols.state_rate})
     return E, f
+
+
+@lru_cache(maxsize=1)
+def nonlinear_implicit() -> tuple[RigidBodySymbols, sp.Matrix, sp.Matrix]:
+    """The symmetric aircraft's symbols and ``(E, f)``, computed once for every emitter.
+
+    Callers must not modify the returned matrices.
+    """
+    symbols = rigid_body_symbols()
+    E, f = implicit_form(symbols, residuals(symbols))
+    return symbols, E, f

@@ -1,4 +1,4 @@
-"""Primed lateral derivatives (CR-2144), derived by solving the roll-yaw inertia coupling.
+"""Primed lateral derivatives (CR-2144), from solving the roll-yaw inertia coupling.
 
 L' = (L + (Ixz/Ix)·N)·G and N' = (N + (Ixz/Iz)·L)·G with G = 1/(1 − Ixz²/(Ix·Iz)), for
 L = (1/Ix)·∂L/∂x and N = (1/Iz)·∂N/∂x of any lateral variable x; body-axis inertias.
