@@ -62,7 +62,7 @@ def _unpack(vector: str, names: tuple[str, ...]) -> list[str]:
 
 
 def _rigid_body_functions(printer: CasadiPrinter) -> str:
-    s, E, f = nonlinear_implicit()
+    _symbols, E, f = nonlinear_implicit()
     groups = {
         "x": tuple(q.name for q in NONLINEAR_STATES),
         "forces": tuple(q.name for q in FORCES),
