@@ -20,10 +20,6 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-# Run as a script, this directory comes first on sys.path, where benchmarks/control.py
-# would shadow python-control: import from the project root instead.
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).parent.resolve()]
-sys.path.insert(0, str(ROOT))
 
 
 def cold(command: list[str]) -> float:

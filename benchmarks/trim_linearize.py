@@ -1,7 +1,8 @@
 """Trim + linearisation: CasADi (IPOPT/Newton + AD) vs python-control (root finding + FD).
 
 Both routes work on the same nonlinear F-104A FC1 model (analysis.nonlinear, stability
-axes at the trimmed alpha, so that our trim does not re-anchor them) in the same run: ours is analysis.trim.trim followed by analysis.linearize.linearize; python-control's
+axes at the trimmed alpha, so that our trim does not re-anchor them) in the same run: ours
+is analysis.trim.trim followed by analysis.linearize.linearize; python-control's
 is find_operating_point on the model as a NonlinearIOSystem (free u, w, theta, delta_e,
 delta_T; V and zero u', w', q', h' imposed) followed by its finite-difference linearize.
 Each linearisation is compared with the symbolic small-perturbation model evaluated with
@@ -16,13 +17,7 @@ from __future__ import annotations
 import argparse
 import math
 import statistics
-import sys
 import time
-from pathlib import Path
-
-# Running a script puts its directory first on sys.path; a benchmark named control.py
-# beside this one would then shadow python-control.
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).parent.resolve()]
 
 import control
 import numpy as np

@@ -8,18 +8,10 @@ Prints, measured in one run:
   interconnection with ``control.interconnect`` and calling ``control.stability_margins``
   at every evaluation; and the design time that alternative implies.
 
-Run: ``python benchmarks/control.py``.
+Run: ``python benchmarks/closed_loop.py``.
 """
 
 from __future__ import annotations
-
-import os
-import sys
-
-# This script shares its name with python-control: keep its own directory off the import
-# path, or "import control" would import this file.
-_HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path[:] = [p for p in sys.path if os.path.abspath(p or os.curdir) != _HERE]
 
 import time
 import warnings
@@ -80,7 +72,7 @@ def main() -> None:
 
     channel = get_channel("roll_hold")
     plant = select_states(models["lateral"], channel.states)
-    design = next(l for l in loops if l.name == "roll_hold").design
+    design = next(loop for loop in loops if loop.name == "roll_hold").design
     g = np.array([design["roll"].kp, design["roll"].ki, design["roll"].kd])
     reduced = drop_free_integrators(plant, [f.measured for f in channel.feedbacks])
     closed, opened = _loop_models(reduced, channel, 1, {"yaw_damper": design["yaw_damper"]},
