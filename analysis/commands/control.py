@@ -7,6 +7,8 @@ import json
 import sys
 from pathlib import Path
 
+from analysis.commands import add_aircraft_arguments, selected_condition
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
@@ -16,10 +18,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "autopilot loops and MIMO LQR; print a table or write the report "
                     "(Markdown, JSON, Figures 2-4).",
     )
-    parser.add_argument("aircraft", metavar="AIRCRAFT",
-                        help="built-in aircraft name (e.g. f104a) or path to a TOML file")
-    parser.add_argument("--condition", metavar="C", default=None,
-                        help="flight condition (default: the file's first)")
+    add_aircraft_arguments(parser)
     parser.add_argument("--channel", metavar="NAME", action="append", default=None,
                         help="loop to design (repeatable; default: all available)")
     parser.add_argument("--out", metavar="DIR", default=None,
@@ -32,15 +31,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     import warnings
 
-    from analysis.aircraft import load_aircraft
     from analysis.channels import get_channel
     from analysis.control_report import LOOP_NAMES, build_report, render_markdown, write_report
     from analysis.errors import SmallpertError
     from analysis.lqr import LQR_LOOPS, get_lqr_set
     from analysis.statespace import lateral_model, longitudinal_model
 
-    aircraft = load_aircraft(args.aircraft)
-    condition = aircraft.condition(args.condition)
+    aircraft, condition = selected_condition(args)
     source = aircraft.path.name if aircraft.path else aircraft.name
     where = f"{source}: condition {condition.name!r}"
     if args.channel:
@@ -51,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     available = {"longitudinal": condition.has_longitudinal, "lateral": condition.has_lateral}
 
     def family(name: str) -> str:
-        spec = next((l for l in LQR_LOOPS if l.name == name), None)
+        spec = next((loop for loop in LQR_LOOPS if loop.name == name), None)
         return get_lqr_set(spec.lqr_set).model if spec else get_channel(name).model
 
     names = list(args.channel or LOOP_NAMES)
