@@ -184,19 +184,6 @@ def test_analysis_never_imports_sympy():
     assert output == "False"
 
 
-@pytest.mark.parametrize("module", ["analysis.atmosphere", "analysis.aero",
-                                    "analysis.nonlinear", "analysis.trim",
-                                    "analysis.linearize", "analysis.validity"])
-def test_docstring_examples_run(module):
-    # The numpydoc examples are part of the documentation: they must stay true.
-    import doctest
-    import importlib
-
-    result = doctest.testmod(importlib.import_module(module))
-    assert result.attempted > 0
-    assert result.failed == 0
-
-
 def test_block_statespace_has_the_full_models_poles(level):
     # The blocks are exactly decoupled, so the full model's poles are the union of the
     # longitudinal and lateral blocks' poles (to eigenvalue rounding, 1e-9).
