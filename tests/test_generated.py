@@ -66,9 +66,10 @@ def test_casadi_functions_equal_numpy_modules(name):
     result = function(**values)
     for label, expected in zip("MAB", module.matrices(**values)):
         np.testing.assert_allclose(np.array(result[label]), expected, rtol=1e-14, atol=1e-14)
-        # Structural zeros of the CasADi matrices are exactly the zero entries.
+        # Structural zeros of the CasADi matrices are exactly the zero entries (at random
+        # parameter values no structurally non-zero entry vanishes by accident).
         sparsity = np.array(result[label].sparsity())
-        assert np.array_equal(sparsity != 0, expected != 0) or np.all(expected[sparsity == 0] == 0)
+        assert np.array_equal(sparsity != 0, expected != 0)
 
 
 def test_numpy_matrices_broadcast_over_parameter_arrays():
