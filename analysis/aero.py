@@ -32,15 +32,6 @@ import casadi as ca
 
 from analysis.errors import SmallpertError
 
-# Dimensionless derivatives (stability axes, per rad) the model uses, canonical names.
-LONGITUDINAL_COEFFICIENTS: tuple[str, ...] = (
-    "CL", "CD", "CLa", "CDa", "Cma", "CLq", "Cmq", "CLadot", "Cmadot",
-    "CLu", "CDu", "Cmu", "CLde", "CDde", "Cmde",
-)
-LATERAL_COEFFICIENTS: tuple[str, ...] = (
-    "CYb", "Clb", "Cnb", "CYp", "Clp", "Cnp", "CYr", "Clr", "Cnr",
-    "CYda", "Clda", "Cnda", "CYdr", "Cldr", "Cndr",
-)
 # Without these a condition cannot be trimmed; every other coefficient defaults to zero,
 # as CR-2144 leaves its blank entries (e.g. CLq, CLadot for the F-104A).
 REQUIRED_COEFFICIENTS: tuple[str, ...] = ("CL", "CD", "CLa", "Cma", "Cmde")

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from analysis.loops import Feedback
+from generated import lateral, longitudinal
 
 #: Actuator time constants in s. Assumed (CR-2144 gives none): a fast hydraulic surface
 #: servo (0.05 s, 20 rad/s bandwidth) and a jet engine's small-signal thrust lag (1 s).
@@ -30,9 +31,9 @@ ACTUATOR_LAGS: Mapping[str, float] = {
     "delta_e": 0.05, "delta_a": 0.05, "delta_r": 0.05, "delta_T": 1.0,
 }
 
-LONGITUDINAL_STATES = ("u", "w", "q", "theta")
-LATERAL_STATES = ("beta", "p", "r", "phi")
-LATERAL_HEADING_STATES = ("beta", "p", "r", "phi", "psi")
+LONGITUDINAL_STATES = longitudinal.STATES
+LATERAL_STATES = lateral.STATES
+LATERAL_HEADING_STATES = lateral.STATES + ("psi",)
 
 DEG = np.pi / 180.0
 

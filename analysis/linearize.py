@@ -36,11 +36,13 @@ from numpy.typing import NDArray
 from analysis.errors import SmallpertError
 from analysis.nonlinear import INPUTS, STATES
 from analysis.trim import TrimResult
+from generated import lateral_extended, longitudinal_extended
 
-LONGITUDINAL_STATES: tuple[str, ...] = ("u", "w", "q", "theta", "x_E", "h")
-LONGITUDINAL_INPUTS: tuple[str, ...] = ("delta_e", "delta_T")
-LATERAL_STATES: tuple[str, ...] = ("v", "p", "r", "phi", "psi", "y_E")
-LATERAL_INPUTS: tuple[str, ...] = ("delta_a", "delta_r")
+LONGITUDINAL_STATES: tuple[str, ...] = longitudinal_extended.STATES
+LONGITUDINAL_INPUTS: tuple[str, ...] = longitudinal_extended.INPUTS
+# The nonlinear model's lateral velocity v in place of the generated model's β = v/V.
+LATERAL_STATES: tuple[str, ...] = ("v",) + lateral_extended.STATES[1:]
+LATERAL_INPUTS: tuple[str, ...] = lateral_extended.INPUTS
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,9 @@ import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
-from analysis.channels import ACTUATOR_LAGS, DEG
+from analysis.channels import ACTUATOR_LAGS, DEG, LATERAL_HEADING_STATES, LONGITUDINAL_STATES
 from analysis.loops import first_order_lag, select_states
+from generated import lateral, longitudinal
 
 
 @dataclass(frozen=True)
@@ -62,13 +63,13 @@ class LqrSet:
 
 LQR_SETS: tuple[LqrSet, ...] = (
     LqrSet("lqr_longitudinal", "longitudinal LQR: θ and u tracked, elevator and thrust",
-           "longitudinal", ("u", "w", "q", "theta"), ("delta_e", "delta_T"), ("theta", "u"),
+           "longitudinal", LONGITUDINAL_STATES, longitudinal.INPUTS, ("theta", "u"),
            {"u": 5.0, "w": 5.0, "q": 5.0 * DEG, "theta": 2.0 * DEG,
             "delta_e_act": 5.0 * DEG, "delta_T_act": 2000.0,
             "theta_integral": 1.0 * DEG, "u_integral": 2.0},
            {"delta_e": 5.0 * DEG, "delta_T": 2000.0}, ("pitch_hold", "speed_hold")),
     LqrSet("lqr_lateral", "lateral LQR: ψ and β tracked, aileron and rudder",
-           "lateral", ("beta", "p", "r", "phi", "psi"), ("delta_a", "delta_r"),
+           "lateral", LATERAL_HEADING_STATES, lateral.INPUTS,
            ("psi", "beta"),
            {"beta": 1.0 * DEG, "p": 10.0 * DEG, "r": 5.0 * DEG, "phi": 10.0 * DEG,
             "psi": 5.0 * DEG, "delta_a_act": 10.0 * DEG, "delta_r_act": 10.0 * DEG,

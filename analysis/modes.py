@@ -27,11 +27,13 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from generated import lateral, longitudinal
+
 FloatArray = npt.NDArray[np.float64]
 ComplexArray = npt.NDArray[np.complex128]
 
-LONGITUDINAL_DYNAMIC = ("u", "w", "q", "theta")
-LATERAL_DYNAMIC = ("beta", "p", "r", "phi")
+LONGITUDINAL_DYNAMIC = longitudinal.STATES
+LATERAL_DYNAMIC = lateral.STATES
 KINEMATIC_NAMES = {
     "psi": "heading",
     "h": "altitude",

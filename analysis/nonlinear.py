@@ -22,10 +22,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from analysis.aero import AeroData, aero_data, aero_forces
+from generated import lateral, longitudinal
 from generated.casadi_models import RIGID_BODY_STATES, rigid_body_implicit
 
 STATES: tuple[str, ...] = RIGID_BODY_STATES
-INPUTS: tuple[str, ...] = ("delta_e", "delta_T", "delta_a", "delta_r")
+INPUTS: tuple[str, ...] = longitudinal.INPUTS + lateral.INPUTS
 UNITS: dict[str, str] = {
     "u": "ft/s", "v": "ft/s", "w": "ft/s", "p": "rad/s", "q": "rad/s", "r": "rad/s",
     "phi": "rad", "theta": "rad", "psi": "rad", "x_E": "ft", "y_E": "ft", "h": "ft",

@@ -30,9 +30,10 @@ def run(args: argparse.Namespace) -> int:
     from analysis.errors import SmallpertError
     from analysis.statespace import lateral_system, longitudinal_system
     from analysis.transfer import check_transfer_function, transfer_function
+    from generated import lateral, longitudinal
 
     aircraft, condition = selected_condition(args)
-    families = {"longitudinal": ("delta_e", "delta_T"), "lateral": ("delta_a", "delta_r")}
+    families = {"longitudinal": longitudinal.INPUTS, "lateral": lateral.INPUTS}
     family = next((f for f, inputs in families.items() if args.input in inputs), None)
     if family is None:
         raise SmallpertError(f"{aircraft.label}: input {args.input!r} unknown; expected one of "
