@@ -26,7 +26,13 @@ def test_modes_json_format():
     result = _run("modes", "f104a", "--json")
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)
-    assert set(data) == {"longitudinal", "lateral"}  # the F-104A publishes no handling figures
+    # the F-104A publishes no handling figures; the file gives class IV, category C (PA)
+    assert set(data) == {"longitudinal", "lateral", "flying_qualities"}
+    rating = data["flying_qualities"]
+    assert (rating["class"], rating["category"], rating["phase"]) == ("IV", "C", "PA")
+    # the Dutch roll diverges (ζ −0.0344 < 0, MIL-F-8785C 3.3.1.1): worse than Level 3
+    dutch = next(c for c in rating["criteria"] if c["criterion"] == "dutch_roll")
+    assert dutch["verdict"] == "worse than Level 3" and dutch["limit"]["measured"] < 0
     assert [m["name"] for m in data["longitudinal"]] == ["short period", "phugoid"]
     assert [m["name"] for m in data["lateral"]] == ["roll", "dutch roll", "spiral"]
     for mode in data["longitudinal"] + data["lateral"]:
@@ -44,8 +50,19 @@ def test_modes_json_format():
 def test_lateral_only_condition_omits_longitudinal_and_says_why():
     result = _run("modes", "f104a", "--condition", "M0.8", "--json")
     assert result.returncode == 0
-    assert set(json.loads(result.stdout)) == {"lateral"}
+    data = json.loads(result.stdout)
+    assert set(data) == {"lateral", "flying_qualities"}
     assert "longitudinal" in result.stderr and "M0.8" in result.stderr
+    # the file states no flight-phase category for M0.8: not rated, and the reason says so
+    assert data["flying_qualities"]["level"] is None
+    assert "no airplane category" in data["flying_qualities"]["reason"]
+    # with the category given (B, cruise), rated on its lateral modes only; the
+    # longitudinal criteria say why they are not
+    result = _run("modes", "f104a", "--condition", "M0.8", "--category", "B", "--json")
+    criteria = {c["criterion"]: c for c in json.loads(result.stdout)["flying_qualities"]
+                ["criteria"]}
+    assert criteria["roll_mode"]["level"] is not None
+    assert criteria["phugoid"]["level"] is None and criteria["phugoid"]["reason"]
 
 
 def test_modes_path_loads_neither_control_nor_scipy_nor_matplotlib():

@@ -26,6 +26,7 @@ from analysis.cli import main
 from analysis.documents import Equation, Figure, Rendering, render_html, render_markdown
 from analysis.documents.model import walk_blocks
 from analysis.handout import SECTIONS, HandoutContext, answers_document, handout_document
+from analysis.handout.content import flying_qualities_section
 from analysis.handout.context import CLOSED_LOOPS, Unavailable
 from analysis.handout.exercises import solve_exercises, spiral_terms
 
@@ -101,7 +102,7 @@ def test_html_is_one_self_contained_page(html, page):
     # The handout's own parts are all there, in order.
     headings = [text_of(h) for h in page.iter("h2")]
     assert [re.sub(r"^\d+\s*", "", h).split(" ")[0] for h in headings] == [
-        "From", "The", "The", "Transfer", "Modes", "Figures", "Exercises"]
+        "From", "The", "The", "Transfer", "Modes", "Flying", "Figures", "Exercises"]
 
 
 def test_every_matrix_is_mathml_and_its_numbers_are_the_model(document, page, f104a):
@@ -342,12 +343,40 @@ def test_a_section_builder_appended_is_part_of_the_handout(f104a, monkeypatch):
     from analysis.documents import Paragraph, Section
     from analysis.handout import build
 
-    def flying_qualities(context):
-        return Section("Flying qualities", [Paragraph(f"Rated for {context.condition.name}.")])
+    def extra(context):
+        return Section("Extra", [Paragraph(f"Rated for {context.condition.name}.")])
 
-    monkeypatch.setattr(build, "SECTIONS", (*SECTIONS, flying_qualities))
+    monkeypatch.setattr(build, "SECTIONS", (*SECTIONS, extra))
     document = build.handout_document(f104a.dated(None))
-    assert [s.title[0].value for s in document.sections][-1] == "Flying qualities"
+    assert [s.title[0].value for s in document.sections][-1] == "Extra"
+
+
+def test_flying_qualities_rows_are_the_rating_of_the_condition(page, f104a):
+    # The same rating as analysis.flying_qualities.rate_condition (class IV, category C,
+    # phase PA from the file): one row per criterion, its verdict and deciding limit.
+    from analysis.flying_qualities.condition import rate_condition
+
+    expected = rate_condition(f104a.condition).rating
+    (key,) = [k for k in tables(page) if k.startswith("MIL-F-8785C Levels of")]
+    header, *rows = tables(page)[key]
+    assert header == ["criterion", "Level", "deciding limit", "measured", "paragraph"]
+    assert [(r[1], r[4]) for r in rows] == [(x.verdict, x.paragraph) for x in expected.ratings]
+    dutch = dict(zip(header, next(r for r in rows if r[0] == "Dutch roll")))
+    assert dutch["Level"] == "worse than Level 3"  # ζ_d = −0.0344 < 0 (MIL-F-8785C 3.3.1.1)
+    assert number(dutch["measured"]) == pytest.approx(-0.0344, abs=5e-5)
+    body = text_of(page.find("body"))
+    assert "Level of the condition (its worst criterion): worse than Level 3" in body
+
+
+def test_a_condition_the_file_gives_no_category_is_not_rated_and_says_why():
+    aircraft = load_aircraft("f104a")
+    context = HandoutContext.for_condition(aircraft, aircraft.condition("M0.8"))
+    section = flying_qualities_section(context)
+    (note,) = section.blocks
+    assert "not rated" in note.content[0].value and "category" in note.content[0].value
+    rated = flying_qualities_section(HandoutContext.for_condition(
+        aircraft, aircraft.condition("M0.8"), rating_context={"category": "B"}))
+    assert any(type(block).__name__ == "Table" for block in rated.blocks)
 
 
 # --- The command ------------------------------------------------------------------------

@@ -218,3 +218,20 @@ def test_pole_zero_map_is_linear_with_a_damping_grid_and_separable_zeros(analysi
     assert np.min(np.abs(phi.zero_roots()[:, None] - p.zero_roots()[None, :])) < 0.02
     assert len(set(markers.values())) == len(markers)
     assert len({size for _, size in markers.values()}) == len(markers)
+
+
+def test_the_report_rates_the_condition_or_says_why_not(analysis):
+    # FC1: class IV, category C, phase PA from the file; the Dutch roll (ζ −0.0344 < 0)
+    # makes the condition worse than Level 3 (MIL-F-8785C 3.3.1.1).
+    from analysis.flying_qualities.condition import rate_condition
+
+    rating = rate_condition(analysis.flight_condition)
+    text = markdown_report(analysis, summary_dict(analysis, [], rating), rating)
+    rows = table_after(text, "## Flying qualities (MIL-F-8785C)")
+    assert rows[0] == ["criterion", "verdict", "limit", "measured", "margin", "source"]
+    assert [r[1] for r in rows[1:]] == [x.verdict for x in rating.rating.ratings]
+    assert "worse than Level 3, from Lateral-directional oscillations" in text
+    summary = summary_dict(analysis, [], None, "no airplane class: expected key 'class'")
+    assert summary["flying_qualities"] == {"level": None,
+                                           "reason": "no airplane class: expected key 'class'"}
+    assert "Not rated: no airplane class" in markdown_report(analysis, summary)

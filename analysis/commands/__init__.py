@@ -13,8 +13,10 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from analysis.aircraft import Aircraft, Condition
+    from analysis.flying_qualities.condition import ConditionRating
 
-__all__ = ["add_aircraft_arguments", "selected_condition"]
+__all__ = ["add_aircraft_arguments", "add_rating_arguments", "condition_rating",
+           "selected_condition"]
 
 
 def add_aircraft_arguments(parser: argparse.ArgumentParser, *,
@@ -61,3 +63,35 @@ def selected_condition(args: argparse.Namespace) -> tuple[Aircraft, Condition]:
     for note in data_notes(condition):
         print(f"smallpert {args.command}: {note}", file=sys.stderr)
     return aircraft, condition
+
+
+def add_rating_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add ``--class``, ``--category`` and ``--phase``: the MIL-F-8785C context of a rating."""
+    parser.add_argument("--class", dest="aircraft_class", default=None,
+                        help="airplane class I, II-C, II-L, III or IV (MIL-F-8785C 1.3); "
+                             "default the aircraft file's")
+    parser.add_argument("--category", default=None,
+                        help="flight-phase category A, B or C (1.4); default the condition's")
+    parser.add_argument("--phase", default=None,
+                        help="flight phase (1.4: PA, CO, ...); default the condition's")
+
+
+def condition_rating(condition: Condition, args: argparse.Namespace
+                     ) -> tuple[ConditionRating | None, str]:
+    """The MIL-F-8785C rating of a condition, or None and the reason it is not rated.
+
+    A context the file does not give (no class, no category) leaves the condition unrated,
+    with the reason; a context given on the command line that MIL-F-8785C does not have is
+    the user's mistake (SmallpertError).
+    """
+    from analysis.errors import SmallpertError
+    from analysis.flying_qualities.condition import rate_condition
+
+    given = {"aircraft_class": getattr(args, "aircraft_class", None),
+             "category": getattr(args, "category", None), "phase": getattr(args, "phase", None)}
+    try:
+        return rate_condition(condition, **given), ""
+    except SmallpertError as error:
+        if any(given.values()):
+            raise
+        return None, str(error)

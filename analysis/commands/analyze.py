@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import argparse
 
-from analysis.commands import add_aircraft_arguments, selected_condition
+from analysis.commands import (
+    add_aircraft_arguments,
+    add_rating_arguments,
+    condition_rating,
+    selected_condition,
+)
 
 __all__ = ["register", "run"]
 
@@ -17,6 +22,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "step responses, pole-zero map and Bode plots, written into DIR.",
     )
     add_aircraft_arguments(parser, default="f104a")
+    add_rating_arguments(parser)
     parser.add_argument("--out", metavar="DIR", default="smallpert-report",
                         help="output directory (default: ./smallpert-report)")
     parser.add_argument("--no-figures", action="store_true",
@@ -34,9 +40,11 @@ def run(args: argparse.Namespace) -> int:
     check_output_directory(args.out)
     aircraft, condition = selected_condition(args)
     analysis = analyze_condition(aircraft, condition)
+    rating, unrated = condition_rating(condition, args)
     for reason in analysis.omitted.values():
         print(f"smallpert analyze: {reason}", file=sys.stderr)
-    written = write_report(analysis, args.out, figures=not args.no_figures)
+    written = write_report(analysis, args.out, figures=not args.no_figures, rating=rating,
+                           unrated=unrated)
     print(f"{aircraft.name}, condition {condition.name}: {divergence_statement(analysis)}")
     for path in written:
         print(f"wrote {path}")

@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import argparse
 
-from analysis.commands import add_aircraft_arguments, selected_condition
+from analysis.commands import (
+    add_aircraft_arguments,
+    add_rating_arguments,
+    condition_rating,
+    selected_condition,
+)
 
 __all__ = ["register", "run"]
 
@@ -17,8 +22,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "content, with natural frequency, damping ratio and time constant.",
     )
     add_aircraft_arguments(parser)
+    add_rating_arguments(parser)
     parser.add_argument("--json", action="store_true",
-                        help='print {"longitudinal": [MODE, ...], "lateral": [MODE, ...]}')
+                        help='print {"longitudinal": [MODE, ...], "lateral": [MODE, ...], '
+                             '"flying_qualities": RATING}')
     parser.add_argument("--extended", action="store_true",
                         help="include heading, altitude and position states (neutral modes)")
     parser.add_argument("--save", metavar="FILE", default=None,
@@ -55,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
         model = models[family] = build(condition, extended=args.extended)
         result[family] = modes_of(model)
     published = compare_published(condition, result)
+    rating, unrated = condition_rating(condition, args)
     if args.save:
         from analysis.linear.export import save_models
 
@@ -70,6 +78,11 @@ def run(args: argparse.Namespace) -> int:
         handling = [row.to_json() for row in published if not row.mode]
         if handling:
             document["handling"] = handling
+        if rating is not None:
+            document["flying_qualities"] = {key: value for key, value in rating.to_json().items()
+                                            if key != "modes"}
+        else:
+            document["flying_qualities"] = {"level": None, "reason": unrated}
         print(json_text(document))
         return 0
     for family, modes in result.items():
@@ -87,6 +100,8 @@ def run(args: argparse.Namespace) -> int:
                   f"[{row.trust}, {row.source}], computed {computed}{difference}")
             if row.note:
                 print(f"    {row.note}")
+    print("\nFlying qualities: " + (rating.to_markdown() if rating is not None
+                                   else f"not rated: {unrated}"))
     if args.save:
         print(f"wrote {Path(args.save).resolve()}")
     return 0

@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from analysis.commands import add_aircraft_arguments, selected_condition
+from analysis.commands import add_aircraft_arguments, add_rating_arguments, selected_condition
 
 __all__ = ["SAMPLES_FILE_LIMIT", "register", "run"]
 
@@ -39,13 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                        ("--weight", "lbf")):
         parser.add_argument(flag, default=None, metavar="LIST",
                             help=f"grid axis, {unit}: START:STOP:COUNT or V1,V2,...")
-    parser.add_argument("--class", dest="aircraft_class", default=None,
-                        help="airplane class I, II-C, II-L, III or IV (MIL-F-8785C 1.3); "
-                             "default the aircraft file's")
-    parser.add_argument("--category", default=None,
-                        help="flight-phase category A, B or C (1.4); default the condition's")
-    parser.add_argument("--phase", default=None,
-                        help="flight phase (1.4: PA, CO, ...); default the condition's")
+    add_rating_arguments(parser)
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
     parser.add_argument("--out", default=None, metavar="DIR",
                         help="write sweep.md, sweep.json and the figures into DIR")

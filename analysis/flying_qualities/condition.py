@@ -25,11 +25,12 @@ Examples
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 from analysis.errors import SmallpertError
-from analysis.flying_qualities.levels import FlyingQualitiesRating, rate
+from analysis.flying_qualities.levels import FlyingQualitiesRating, level_name, rate
 from analysis.flying_qualities.load_factor import (
     load_factor_per_alpha_from_derivatives,
     pitch_acceleration_per_load_factor,
@@ -144,13 +145,33 @@ class ConditionRating:
                  "(rad/s)²/(g/rad)"),
                 ("CR-2144's CAP θ̈(0)/Δn", self.pitch_acceleration_per_load_factor,
                  "(rad/s²)/g")):
+            missing = ("not computed (no longitudinal model)" if self.longitudinal is None
+                       else "undefined (no steady response to the pitch control)")
             lines.append(f"- {label}: " + (f"{value:.4g} {unit}" if value is not None
-                                           else "not computed (no longitudinal model)"))
-        lines += ["", r.to_markdown().rstrip("\n")]
+                                           else missing))
+        lines += ["", r.to_markdown().rstrip("\n"), ""]
+        deciding = [x.title for x in r.ratings if x.level is not None and x.level == r.level]
+        lines.append("Level of the condition (its worst criterion): "
+                     + ("not rated" if r.level is None else
+                        f"{level_name(r.level)}, from {', '.join(deciding)}") + ".")
         for key, why in self.mode_ambiguities().items():
             lines.append(f"\nNote: {r[key].title} judges the {CRITERION_MODES[key]}, "
                          f"whose name is ambiguous: {why}.")
         return "\n".join(lines) + "\n"
+
+
+def _defined(compute: Callable[[], float]) -> float | None:
+    """The value of a steady-state formula, or None where the data leave it undefined.
+
+    A degenerate aircraft (no pitch control power, no lift slope, overflowing derivatives)
+    has no steady response to the elevator: the quotient is 0/0 or overflows. The figure
+    is then missing, and every criterion that needs it is "not rated" with that reason.
+    """
+    try:
+        value = float(compute())
+    except (ZeroDivisionError, OverflowError):
+        return None
+    return value if math.isfinite(value) else None
 
 
 def _figure(value: float | None, unit: str, definition: str) -> dict:
@@ -231,10 +252,10 @@ def rate_condition(
     if condition.has_longitudinal:
         longitudinal = modes_of(longitudinal_system(condition))
         d, U0, g = condition.longitudinal, condition.U0, condition.g
-        n_alpha = load_factor_per_alpha_from_derivatives(d, U0=U0, g=g)
-        cap_cr2144 = pitch_acceleration_per_load_factor(
+        n_alpha = _defined(lambda: load_factor_per_alpha_from_derivatives(d, U0=U0, g=g))
+        cap_cr2144 = _defined(lambda: pitch_acceleration_per_load_factor(
             Zw=d["Zw"], Mw=d["Mw"], Mwdot=d["Mwdot"], Mq=d["Mq"], Zde=d["Zde"], Mde=d["Mde"],
-            U0=U0, g=g, Zq=d["Zq"], Zwdot=d["Zwdot"])
+            U0=U0, g=g, Zq=d["Zq"], Zwdot=d["Zwdot"]))
     if condition.has_lateral:
         lateral = modes_of(lateral_system(condition))
     metrics = metrics_from_modes(longitudinal, lateral, load_factor_per_alpha=n_alpha)

@@ -180,17 +180,25 @@ class FlyingQualitiesRating:
                 "category": self.category, "phase": self.phase, "level": self.level,
                 "criteria": [r.to_json() for r in self.ratings]}
 
-    def to_markdown(self) -> str:
-        """Return a table: criterion, verdict, deciding limit, measured, margin, source."""
-        lines = ["| criterion | verdict | limit | measured | margin | source |",
-                 "|---|---|---|---|---|---|"]
+    #: Headings of :meth:`table_rows`.
+    TABLE_HEADER = ("criterion", "verdict", "limit", "measured", "margin", "source")
+
+    def table_rows(self) -> list[tuple[str, ...]]:
+        """Return one row of text per criterion (columns of :attr:`TABLE_HEADER`)."""
+        rows: list[tuple[str, ...]] = []
         for r in self.ratings:
             c = r.limit
             unit = "" if c is None or c.unit == "1" else f" {c.unit}"
             cells = ("", "", "") if c is None else (c.describe(), _shown(c.measured),
                                                     _shown(c.margin, "+.3g", unit, ""))
-            lines.append(f"| {r.title} | {r.verdict} | " + " | ".join(cells)
-                         + f" | {r.citation} |")
+            rows.append((r.title, r.verdict, *cells, r.citation))
+        return rows
+
+    def to_markdown(self) -> str:
+        """Return a table: criterion, verdict, deciding limit, measured, margin, source."""
+        lines = ["| " + " | ".join(self.TABLE_HEADER) + " |",
+                 "|" + "---|" * len(self.TABLE_HEADER)]
+        lines += ["| " + " | ".join(row) + " |" for row in self.table_rows()]
         return "\n".join(lines) + "\n"
 
 

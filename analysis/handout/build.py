@@ -2,9 +2,9 @@
 
 :data:`SECTIONS` is the handout, in order: each builder takes the
 :class:`~analysis.handout.context.HandoutContext` and returns one
-:class:`~analysis.documents.Section`. A new section (a flying-qualities rating, say) is
-one function appended here. The exercises' answers are a second document, so that a
-class can be given the handout without them.
+:class:`~analysis.documents.Section`; a new section is one function added here. The
+exercises' answers are a second document, so that a class can be given the handout
+without them.
 
 :func:`render_handout` renders both documents in one format, writing nothing;
 :func:`write_handout` puts the files in a directory through :mod:`analysis.output` (the
@@ -32,6 +32,7 @@ from analysis.handout.content import (
     condition_metadata,
     equations_section,
     figures_section,
+    flying_qualities_section,
     matrices_section,
     modes_section,
     transfer_function_section,
@@ -55,7 +56,7 @@ def exercises_section(context: HandoutContext) -> Section:
 #: The handout's sections, in order.
 SECTIONS: tuple[Callable[[HandoutContext], Section], ...] = (
     equations_section, aircraft_section, matrices_section, transfer_function_section,
-    modes_section, figures_section, exercises_section)
+    modes_section, flying_qualities_section, figures_section, exercises_section)
 
 #: Format -> (main file stem's suffix, renderer).
 FORMATS: dict[str, tuple[str, Callable[[Document], Rendering]]] = {

@@ -25,6 +25,7 @@ from analysis.documents import (
     Text,
 )
 from analysis.documents.model import Block, Inline
+from analysis.flying_qualities.levels import level_name
 from analysis.handout.context import VALIDITY_TOLERANCE, HandoutContext, Unavailable
 from analysis.handout.derivation import derivation_sections
 from analysis.linear.condition import FamilyAnalysis, display_name, divergence_statement
@@ -54,8 +55,9 @@ from analysis.reports.transfer_tables import cleaned_product, dc_gain_text, fact
 from generated import metadata
 
 __all__ = ["FAMILIES", "MODE_TABLE_HEADER", "aircraft_section", "condition_metadata",
-           "equations_section", "figures_section", "matrices_section", "matrix_latex",
-           "mode_table", "modes_section", "transfer_function_section", "unit_text"]
+           "equations_section", "figures_section", "flying_qualities_section",
+           "matrices_section", "matrix_latex", "mode_table", "modes_section",
+           "transfer_function_section", "unit_text"]
 
 #: Columns of the handout's modes tables: key of mode_tables.mode_cells -> heading. The
 #: roots are left out (they follow from ω_n and ζ or 1/T, and the mode shapes list them).
@@ -326,6 +328,76 @@ def modes_section(context: HandoutContext) -> Section:
                    "amplitude."]),
         Paragraph(Text(divergence_statement(context.analysis))),
     ], subsections)
+
+
+def flying_qualities_section(context: HandoutContext) -> Section:
+    """The condition rated against MIL-F-8785C: context, n/α and CAP, one row per criterion
+    with its Level, the limit that decided it and the paragraph."""
+    rating = context.flying_qualities
+    if isinstance(rating, Unavailable):
+        return Section("Flying qualities", [Note(Text(rating.reason), kind="unavailable")])
+    r = rating.rating
+    phase = f", flight phase {r.phase}" if r.phase else ""
+    figures: list[tuple[str, float | None, str]] = [
+               (r"$n/\alpha$", rating.load_factor_per_alpha, "g/rad"),
+               (r"CAP $= \omega_{n,sp}^2/(n/\alpha)$", rating.control_anticipation_parameter,
+                "(rad/s)²/(g/rad)"),
+               (r"CR-2144's CAP $\ddot\theta(0)/\Delta n$",
+                rating.pitch_acceleration_per_load_factor, "(rad/s²)/g")]
+    items: list[Inline] = [
+        [label, ": ", Text("not computed (no longitudinal model)" if value is None
+                           else f"{format_number(value)} {unit}")]
+        for label, value, unit in figures]
+    deciding = [x.title for x in r.ratings if x.level is not None and x.level == r.level]
+    rows: list[list[Inline]] = []
+    for x in r.ratings:
+        c = x.limit
+        unit = "" if c is None or c.unit == "1" else f" {c.unit}"
+        limit: Inline = Text("") if c is None else _limit_math(c)
+        measured = Text("" if c is None or c.measured is None
+                        else f"{format_number(c.measured)}{unit}")
+        rows.append([Text(_CRITERION_LABELS.get(x.key, x.title)), Text(x.verdict), limit,
+                     measured, Text(x.paragraph)])
+    citations = list(dict.fromkeys(x.citation for x in r.ratings))
+    return Section("Flying qualities", [
+        Paragraph(Text(f"The condition rated against MIL-F-8785C for Class {r.aircraft_class}, "
+                       f"Category {r.category}{phase}: each criterion's Level, the limit that "
+                       "decided it (for a Level, the limit nearest to failing; for a missed "
+                       "Level, the one missed) and the paragraph of the specification.")),
+        ItemList(items),
+        Table(["criterion", "Level", "deciding limit", "measured", "paragraph"], rows,
+              caption=Text(f"MIL-F-8785C Levels of {context.aircraft.name}, condition "
+                           f"{context.condition.name}"), align="lllrl",
+              notes=[Text("Sources: " + "; ".join(citations) + ".")]),
+        Paragraph(Text("Level of the condition (its worst criterion): "
+                       + ("not rated" if r.level is None else
+                          f"{level_name(r.level)}, from {', '.join(deciding)}") + ".")),
+    ])
+
+
+#: Short labels of the criteria for the handout's table (the titles are in its sources).
+_CRITERION_LABELS = {"phugoid": "phugoid", "short_period_frequency": "short-period frequency",
+                     "short_period_damping": "short-period damping", "dutch_roll": "Dutch roll",
+                     "roll_mode": "roll mode", "spiral": "spiral"}
+#: The quantities of MIL-F-8785C's limits as symbols.
+_LIMIT_SYMBOLS = {
+    "phugoid_damping": r"\zeta_p", "phugoid_time_to_double": r"T_{2,p}",
+    "short_period_damping": r"\zeta_{sp}", "short_period_frequency": r"\omega_{n,sp}",
+    "load_factor_per_alpha": r"n/\alpha", "control_anticipation_parameter": r"\mathrm{CAP}",
+    "dutch_roll_damping": r"\zeta_d", "dutch_roll_frequency": r"\omega_{n,d}",
+    "dutch_roll_zeta_omega": r"\zeta_d\omega_{n,d}", "roll_time_constant": r"T_R",
+    "spiral_time_to_double": r"T_{2,s}"}
+
+
+def _limit_math(check: Any) -> Inline:
+    """A limit as math, e.g. ζ_d > 0, with its unit; the name where no symbol is known."""
+    name = _LIMIT_SYMBOLS.get(check.quantity)
+    if name is None:
+        return Text(check.describe())
+    relation = {("min", False): r"\ge", ("min", True): ">", ("max", False): r"\le",
+                ("max", True): "<"}[(check.bound, check.exclusive)]
+    unit = "" if check.unit == "1" else f" {check.unit}"
+    return [Math(f"{name} {relation} {latex_number(check.value)}"), Text(unit)]
 
 
 def _open_loop(context: HandoutContext) -> list[Block]:

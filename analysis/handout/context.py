@@ -2,8 +2,9 @@
 
 :class:`HandoutContext` holds the aircraft, the condition and its linear analysis, and
 computes, the first time a section asks, the parts that cost seconds: the nonlinear
-amplitude study (:attr:`HandoutContext.validity`) and the closed loops
-(:attr:`HandoutContext.closed_loops`). A part that cannot be had for a condition (no
+amplitude study (:attr:`HandoutContext.validity`), the closed loops
+(:attr:`HandoutContext.closed_loops`) and the flying-qualities rating
+(:attr:`HandoutContext.flying_qualities`). A part that cannot be had for a condition (no
 dimensionless derivatives for the nonlinear model, no longitudinal data at M0.8) is an
 :class:`Unavailable` with the reason, which the section shows as a visible note; it is
 never replaced by something else.
@@ -98,12 +99,16 @@ class HandoutContext:
     condition: Any
     analysis: ConditionAnalysis
     date: str | None = None
+    #: The MIL-F-8785C context asked for (``aircraft_class``, ``category``, ``phase``);
+    #: what is not given comes from the aircraft file.
+    rating_context: dict[str, str | None] = field(default_factory=dict)
 
     @classmethod
-    def for_condition(cls, aircraft: Any, condition: Any, date: str | None = None
-                      ) -> HandoutContext:
+    def for_condition(cls, aircraft: Any, condition: Any, date: str | None = None,
+                      rating_context: dict[str, str | None] | None = None) -> HandoutContext:
         """Analyse ``condition`` and return the context of its handout."""
-        return cls(aircraft, condition, analyze_condition(aircraft, condition), date)
+        return cls(aircraft, condition, analyze_condition(aircraft, condition), date,
+                   dict(rating_context or {}))
 
     def dated(self, date: str | None) -> HandoutContext:
         """The same context with another date; the parts already computed are kept.
@@ -115,11 +120,27 @@ class HandoutContext:
         >>> HandoutContext.for_condition(a, a.condition("M1.1")).dated("2026-03-02").date
         '2026-03-02'
         """
-        other = HandoutContext(self.aircraft, self.condition, self.analysis, date)
-        for name in ("validity", "closed_loops"):
+        other = HandoutContext(self.aircraft, self.condition, self.analysis, date,
+                               self.rating_context)
+        for name in ("validity", "closed_loops", "flying_qualities"):
             if name in self.__dict__:
                 other.__dict__[name] = self.__dict__[name]
         return other
+
+    @cached_property
+    def flying_qualities(self) -> Any:
+        """The condition's MIL-F-8785C rating (a ConditionRating), or why there is none
+        (no class or category in the file or the request)."""
+        from analysis.flying_qualities.condition import rate_condition
+
+        try:
+            given = self.rating_context
+            return rate_condition(self.condition, aircraft_class=given.get("aircraft_class"),
+                                  category=given.get("category"), phase=given.get("phase"))
+        except SmallpertError as error:
+            if any(self.rating_context.values()):
+                raise
+            return Unavailable(f"not rated: {error}")
 
     @cached_property
     def validity(self) -> ValidityStudy | Unavailable:

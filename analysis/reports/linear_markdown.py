@@ -152,7 +152,7 @@ def _residue_lines(analysis: Any) -> list[str]:
     return out
 
 
-def markdown_report(analysis: Any, summary: dict[str, Any]) -> str:
+def markdown_report(analysis: Any, summary: dict[str, Any], rating: Any = None) -> str:
     """Return report.md: condition, stability, modes beside CR-2144, shapes, TFs, residues.
 
     Examples
@@ -195,6 +195,9 @@ def markdown_report(analysis: Any, summary: dict[str, Any]) -> str:
             out += [(f"With the position/heading states included ({', '.join(fam.extended.states)})"
                      f", the extra modes are neutral: {', '.join(neutral)}."), ""]
     out += _published_lines(summary)
+    out += ["## Flying qualities (MIL-F-8785C)", ""]
+    out += ([rating.to_markdown()] if rating is not None else
+            [f"Not rated: {escape_markdown(summary['flying_qualities']['reason'])}", ""])
     out += ["## Transfer functions", "",
             ("Factored as CR-2144 prints them: gain K (leading numerator coefficient over a "
              "monic denominator), real factors (s + 1/T) as 1/T, quadratics "

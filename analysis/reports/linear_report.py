@@ -7,6 +7,7 @@ replaced as a whole); :func:`summary_dict` is the JSON document.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from analysis.linear.condition import (
     RATE_CHANNELS,
@@ -22,8 +23,10 @@ from analysis.output import OutputSet, json_text, output_set
 __all__ = ["summary_dict", "write_figures", "write_report"]
 
 
-def summary_dict(analysis: ConditionAnalysis, figures: list[str]) -> dict:
-    """Return the JSON summary (modes, horizons, transfer functions with checks, residues).
+def summary_dict(analysis: ConditionAnalysis, figures: list[str], rating: Any = None,
+                 unrated: str = "") -> dict:
+    """Return the JSON summary (modes, horizons, transfer functions with checks, residues,
+    and the MIL-F-8785C ``rating`` of the condition, or why there is none).
 
     Examples
     --------
@@ -59,6 +62,8 @@ def summary_dict(analysis: ConditionAnalysis, figures: list[str]) -> dict:
         "data_notes": analysis.data_notes,
         "omitted": analysis.omitted,
         "figures": figures,
+        "flying_qualities": ({k: v for k, v in rating.to_json().items() if k != "modes"}
+                             if rating is not None else {"level": None, "reason": unrated}),
         **families,
     }
 
@@ -71,8 +76,12 @@ def _residue_dict(g: FactoredTransferFunction) -> dict:
 
 
 def write_report(analysis: ConditionAnalysis, directory: Path | str, *,
-                 figures: bool = True) -> list[Path]:
+                 figures: bool = True, rating: Any = None, unrated: str = "") -> list[Path]:
     """Replace ``directory`` with the figures, ``summary.json`` and ``report.md``.
+
+    ``rating`` is the condition's MIL-F-8785C rating
+    (:func:`analysis.flying_qualities.condition.rate_condition`), or None with the reason
+    in ``unrated``.
 
     The set is written as a whole (:func:`analysis.output.output_set`): a reader finds the
     previous report or this one, never parts of both. Returns the files' final paths.
@@ -92,9 +101,9 @@ def write_report(analysis: ConditionAnalysis, directory: Path | str, *,
 
     with output_set(directory, command="smallpert analyze") as out:
         written = write_figures(analysis, out) if figures else []
-        summary = summary_dict(analysis, [p.name for p in written])
+        summary = summary_dict(analysis, [p.name for p in written], rating, unrated)
         written.append(out.write_text("summary.json", json_text(summary) + "\n"))
-        written.append(out.write_text("report.md", markdown_report(analysis, summary)))
+        written.append(out.write_text("report.md", markdown_report(analysis, summary, rating)))
     return written
 
 
