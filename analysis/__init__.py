@@ -18,6 +18,7 @@ flight condition. Rooms by concept:
 ``commands/``          one module per ``smallpert`` sub-command
 ``cli``                the ``smallpert`` program
 ``output``             the one writer of output files (sets replaced as a whole)
+``interrupts``         Ctrl-C remembered even where Python drops it, honoured before output
 ``errors``             :class:`~analysis.errors.SmallpertError`, for mistakes a user can fix
 =====================  ======================================================================
 

@@ -10,9 +10,10 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
+from analysis import interrupts
 from analysis.errors import SmallpertError, printable
 
-__all__ = ["COMMAND_MODULES", "build_parser", "main"]
+__all__ = ["COMMAND_MODULES", "build_parser", "main", "run"]
 
 # Sub-command modules under analysis.commands, in the order ``smallpert --help`` lists them.
 COMMAND_MODULES: tuple[str, ...] = (
@@ -119,7 +120,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         _say("smallpert: interrupted")
         return 130
     try:
-        status = int(args.func(args) or 0)
+        with interrupts.watching():
+            status = int(args.func(args) or 0)
+            interrupts.check()  # a Ctrl-C that Python dropped on its way (analysis.interrupts)
         sys.stdout.flush()
         return status
     except SmallpertError as error:
@@ -142,5 +145,25 @@ def main(argv: Sequence[str] | None = None) -> int:
         raise
 
 
+def run() -> NoReturn:
+    """The program's entry point: :func:`main`, its status given to the operating system.
+
+    An interrupted run's status, 130, is handed over directly (``os._exit``, after flushing
+    both streams): seen here, CPython could otherwise end a run that caught its Ctrl-C and
+    returned 130 by re-raising SIGINT at exit (status -2), after a process pool's fork had
+    met the signal. Nothing is left to finalize then: the pool is shut down and every
+    output set is either the previous one or complete.
+    """
+    status = main()
+    if status == 130:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(130)
+    sys.exit(status)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

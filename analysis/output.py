@@ -52,6 +52,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from analysis import interrupts
 from analysis.errors import OutputError, SmallpertError, printable
 
 __all__ = ["MANIFEST", "OutputSet", "check_output_directory", "check_output_file", "json_text",
@@ -294,6 +295,7 @@ def output_set(directory: str | Path, *, command: str, owned: bool = False,
         try:
             files = OutputSet(stage, target, where)
             yield files
+            interrupts.check()  # a Ctrl-C dropped on its way still keeps the previous set
             with _writing(where):
                 files._finish(command, manifest=not owned)
                 _fault("swap")
@@ -334,6 +336,7 @@ def write_file(path: str | Path, data: bytes, option: str = "--out") -> Path:
             with os.fdopen(handle, "wb") as stream:
                 stream.write(data)
             os.chmod(temporary, 0o666 & ~_umask())
+            interrupts.check()
             os.replace(temporary, target)
         except BaseException:
             Path(temporary).unlink(missing_ok=True)

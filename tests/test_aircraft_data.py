@@ -155,14 +155,19 @@ def test_nt33a_roots_within_print_rounding():
 
 def test_nt33a_handling_figures():
     # n/α (Table II-6, 6.37 g/rad): the steady load factor per α of the short-period
-    # equations (MIL-F-8785C 6.2.5), to print rounding and g (0.3 %). CAP (0.392): CR-2144's
-    # is the initial pitch acceleration per steady load factor, ω²/(n/α) here; the file's
-    # note says so, and they agree to 2 %.
+    # equations (MIL-F-8785C 6.2.5). CAP (0.392): CR-2144's definition, the initial pitch
+    # acceleration per steady load factor. Tolerance 0.3 % for both: half a unit of the
+    # third printed figure (0.14 %) and g (32.174 here against CR-2144's 32.2: 0.08 %).
+    # MIL-F-8785C's ω_nsp²/(n/α) is 1.7 % away (the elevator lift Z_δe), outside it.
     condition = load_aircraft("nt33a").condition()
-    rows = {r.quantity: r for r in compare_published(condition, modes_of(condition))}
+    modes = modes_of(condition)
+    rows = {r.quantity: r for r in compare_published(condition, modes)}
     assert abs(rows["n_alpha"].relative_difference) < 0.003
-    assert abs(rows["CAP"].relative_difference) < 0.02
+    assert abs(rows["CAP"].relative_difference) < 0.003
     assert "initial pitch acceleration" in rows["CAP"].note
+    short = next(m for m in modes["longitudinal"] if m.name == "short period")
+    estimate = short.natural_frequency ** 2 / rows["n_alpha"].computed
+    assert abs(estimate / 0.392 - 1) > 0.01
 
 
 def test_udot_rule_decides_the_nt33a_phugoid():

@@ -200,6 +200,47 @@ def test_ctrl_c_leaves_the_previous_output_set(case, arguments, when, tmp_path,
     assert not any(tmp_path.glob(".report.smallpert-*")), "staging left behind"
 
 
+# A Ctrl-C that arrives while Python runs the handlers of os.fork (a process pool starting
+# its workers, as control does) is reported by Python as "Exception ignored" and dropped:
+# once, such a run went on, replaced its output and exited 0. Made deterministic here: the
+# analysis forks once while it writes its set, and SIGINT arrives inside the fork handler.
+_DROPPED_INTERRUPT = """
+import os, signal, sys
+sent = []
+def interrupt_once():
+    if not sent:
+        sent.append(1)
+        os.kill(os.getpid(), signal.SIGINT)
+        for _ in range(1000):   # the handler runs here, between bytecodes of this function
+            pass
+os.register_at_fork(after_in_parent=interrupt_once)
+import analysis.output
+from analysis.cli import main
+write = analysis.output.OutputSet.write_text
+def forking_write(self, name, text):
+    pid = os.fork()
+    if pid == 0:
+        os._exit(0)
+    os.waitpid(pid, 0)
+    return write(self, name, text)
+analysis.output.OutputSet.write_text = forking_write
+sys.exit(main(sys.argv[1:]))
+"""
+
+
+def test_ctrl_c_dropped_by_python_in_a_fork_handler_still_stops_the_run(tmp_path,
+                                                                       previous_set):
+    out = _with_previous(tmp_path / "report", previous_set)
+    done = subprocess.run([sys.executable, "-c", _DROPPED_INTERRUPT, "analyze", "nt33a",
+                           "--no-figures", "--out", str(out)], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120)
+    outcome = Outcome(done.returncode, done.stdout, done.stderr)
+    line = assert_clean_error(outcome, INTERRUPTED, "smallpert analyze: interrupted")
+    assert "left as it was" in line
+    assert snapshot(out) == previous_set
+    assert not any(tmp_path.glob(".report.smallpert-*")), "staging left behind"
+
+
 def test_ctrl_c_during_derive_leaves_generated(tmp_path):
     tree = copy_tree(tmp_path / "tree")
     before = snapshot(tree / "generated")

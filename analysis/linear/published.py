@@ -94,21 +94,34 @@ def mode_quantity(mode: Mode, quantity: str) -> float | None:
 
 def _handling(condition: Any, modes: Mapping[str, ModeSet], quantity: str
               ) -> tuple[float | None, str]:
-    """n/α and CAP = ω_sp²/(n/α) of the condition (MIL-F-8785C 6.2.5), or why not."""
+    """n/α (MIL-F-8785C 6.2.5) or CAP as CR-2144 defines it, from the derivatives, or why not.
+
+    CR-2144's CAP (Table II-6) is the initial pitch acceleration per steady normal load factor
+    for an elevator step (Bihrle's definition, the quantity's description); it equals
+    MIL-F-8785C's ω_nsp²/(n/α), which the flying-qualities rating uses, only when Z_δe = 0.
+    """
     if "longitudinal" not in modes:
         return None, "no longitudinal data"
     if condition.given_state_space("longitudinal") is not None:
         return None, "the condition gives matrices, not the derivatives n/alpha needs"
-    from analysis.flying_qualities import load_factor_per_alpha_from_derivatives
+    from analysis.flying_qualities import (
+        load_factor_per_alpha_from_derivatives,
+        pitch_acceleration_per_load_factor,
+    )
 
-    n_alpha = load_factor_per_alpha_from_derivatives(condition.longitudinal, U0=condition.U0,
-                                                     g=condition.g)
-    if quantity == "n_alpha":
-        return n_alpha, ""
-    short = next((m for m in modes["longitudinal"] if m.name == "short period"), None)
-    if short is None or short.natural_frequency is None or short.period is None:
-        return None, "no oscillatory short period"
-    return short.natural_frequency ** 2 / n_alpha, ""
+    d, U0, g = condition.longitudinal, condition.U0, condition.g
+    try:
+        if quantity == "n_alpha":
+            value = load_factor_per_alpha_from_derivatives(d, U0=U0, g=g)
+        else:
+            value = pitch_acceleration_per_load_factor(
+                Zw=d["Zw"], Mw=d["Mw"], Mwdot=d["Mwdot"], Mq=d["Mq"], Zde=d["Zde"],
+                Mde=d["Mde"], U0=U0, g=g, Zq=d["Zq"], Zwdot=d["Zwdot"])
+    except (ZeroDivisionError, OverflowError):
+        value = math.nan
+    if not math.isfinite(value):
+        return None, "undefined: the derivatives give no steady response to the pitch control"
+    return value, ""
 
 
 def compare_published(condition: Any, modes: Mapping[str, ModeSet]) -> list[PublishedComparison]:
