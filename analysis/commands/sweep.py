@@ -47,7 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="write every sample to FILE (.parquet or .csv)")
     parser.add_argument("--no-figures", action="store_true", help="with --out: no figures")
     parser.add_argument("--chunk-size", type=int, default=None, metavar="N",
-                        help="conditions per chunk (default 16384; part of the result's "
+                        help="conditions per chunk (default 65536; part of the result's "
                              "identity, with the seed)")
     parser.add_argument("--threads", type=int, default=None, metavar="N",
                         help="threads on this machine (default: the cores)")

@@ -2,8 +2,8 @@
 
 Each task evaluates a block of consecutive chunks one after the other and returns their
 merged :class:`~analysis.sweep.summary.Summary`, so a worker holds one chunk's arrays and
-one summary at a time, however many samples the sweep has (10⁸ samples are 6,104 chunks of
-16,384; a worker's memory stays at the chunk's ~20 MB plus the summary's ~8 MB). The client
+one summary at a time, however many samples the sweep has (10⁸ samples are 1,526 chunks of
+65,536; a worker's memory stays at the chunk's ~50 MiB plus the summary's ~8 MB). The client
 keeps at most two blocks per worker in flight and merges results as they come: merging is
 exact and order-free, and the chunks draw from their own seeds, so the result equals the
 single-process one bit for bit whatever the number of workers.

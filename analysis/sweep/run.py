@@ -38,9 +38,11 @@ __all__ = ["CHUNK_SIZE", "FAMILIES", "SweepPlan", "evaluate_chunk", "plan_sweep"
            "run_chunks"]
 
 FloatArray = npt.NDArray[np.float64]
-#: Conditions per chunk: large enough to amortise the per-call cost of numpy, small enough
-#: to stay in cache and bound the memory of a worker (about 20 MB a chunk).
-CHUNK_SIZE = 16_384
+#: Conditions per chunk: large enough to amortise the per-call cost of numpy and of the
+#: per-chunk summary (a full sweep of 10⁶ conditions is about 1.7 times faster than with
+#: chunks of 16,384, benchmarks/sweep.py), small enough to bound the memory of a worker
+#: (a chunk's peak is about 50 MiB, measured with tracemalloc).
+CHUNK_SIZE = 65_536
 FAMILIES = ("longitudinal", "lateral")
 #: Figures kept per mode (columns "<mode>.<figure>").
 MODE_FIGURES = ("natural_frequency", "damping_ratio", "time_constant", "period",
