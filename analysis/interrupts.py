@@ -4,17 +4,16 @@ Python turns SIGINT into ``KeyboardInterrupt`` wherever the main thread happens 
 that is a callback whose exceptions Python can only report and drop (the handlers that
 ``os.fork`` runs, as when a process pool starts its workers; finalizers), the interrupt
 would be lost: the run would go on, replace its output and exit 0. Inside :func:`watching`
-the signal is also remembered: :func:`check` raises it again, :mod:`analysis.output` calls it
-before a set or a file replaces the previous one, and the command line asks
-:func:`interrupted` when a command returns, so a Ctrl-C always ends the run with status 130
-and leaves the previous output. The report Python would print for a dropped interrupt (a
+the signal is also remembered, and :func:`check` raises it again: :mod:`analysis.output`
+calls it before a set or a file replaces the previous one, and the command line when a
+command returns, so a Ctrl-C always ends the run with status 130 and leaves the previous
+output. The report Python would print for a dropped interrupt (a
 traceback on standard error) is silenced; other such reports are printed as before.
 
 Examples
 --------
 >>> with watching():
-...     interrupted()
-False
+...     check()            # nothing arrived: returns
 """
 
 from __future__ import annotations
@@ -27,7 +26,7 @@ from contextlib import contextmanager
 from types import FrameType
 from typing import Any
 
-__all__ = ["check", "interrupted", "watching"]
+__all__ = ["check", "watching"]
 
 _state = {"interrupted": False}
 
@@ -37,13 +36,9 @@ def _on_sigint(signum: int, frame: FrameType | None) -> None:
     raise KeyboardInterrupt
 
 
-def interrupted() -> bool:
-    """Whether a Ctrl-C arrived since :func:`watching` began, even one Python dropped."""
-    return _state["interrupted"]
-
-
 def check() -> None:
-    """Raise ``KeyboardInterrupt`` if a Ctrl-C arrived (see the module docstring)."""
+    """Raise ``KeyboardInterrupt`` if a Ctrl-C arrived since :func:`watching` began, even
+    one that Python dropped (see the module docstring)."""
     if _state["interrupted"]:
         raise KeyboardInterrupt
 

@@ -65,6 +65,34 @@ def test_lateral_only_condition_omits_longitudinal_and_says_why():
     assert criteria["phugoid"]["level"] is None and criteria["phugoid"]["reason"]
 
 
+@pytest.mark.parametrize("flag, value, mentions", [
+    ("--class", "V", "class"), ("--category", "D", "category"), ("--phase", "CR", "phase")])
+def test_a_rating_context_mil_f_8785c_lacks_is_refused_before_the_analysis(
+        flag, value, mentions, tmp_path, monkeypatch, capsys):
+    # Classes I-IV, categories A-C, and the phases of each category (MIL-F-8785C 1.3, 1.4);
+    # CR (cruise) is a Category B phase, not one of FC1's Category C. The refusal is one
+    # line, comes before any analysis (which would fail here if it started) and writes
+    # nothing.
+    import analysis.handout.context
+    import analysis.linear.condition
+    import analysis.linear.modes
+
+    def started(*args, **kwargs):
+        raise AssertionError("the analysis started before the arguments were checked")
+
+    monkeypatch.setattr(analysis.linear.condition, "analyze_condition", started)
+    monkeypatch.setattr(analysis.handout.context, "analyze_condition", started)
+    monkeypatch.setattr(analysis.linear.modes, "modes_of", started)
+    for command in (["modes", "f104a"], ["analyze", "f104a", "--out", str(tmp_path / "r")],
+                    ["handout", "f104a", "--out", str(tmp_path / "h")]):
+        assert main([*command, flag, value]) == 2, command
+        captured = capsys.readouterr()
+        lines = captured.err.strip().splitlines()
+        assert lines[-1].startswith(f"smallpert {command[0]}: error:") and mentions in lines[-1]
+        assert captured.out == ""
+        assert not (tmp_path / "r").exists() and not (tmp_path / "h").exists()
+
+
 def test_modes_path_loads_neither_control_nor_scipy_nor_matplotlib():
     code = ("import sys, io, contextlib\n"
             "from analysis.cli import main\n"

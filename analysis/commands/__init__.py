@@ -13,9 +13,8 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from analysis.aircraft import Aircraft, Condition
-    from analysis.flying_qualities.condition import ConditionRating
 
-__all__ = ["add_aircraft_arguments", "add_rating_arguments", "condition_rating",
+__all__ = ["add_aircraft_arguments", "add_rating_arguments", "rating_request",
            "selected_condition"]
 
 
@@ -76,22 +75,19 @@ def add_rating_arguments(parser: argparse.ArgumentParser) -> None:
                         help="flight phase (1.4: PA, CO, ...); default the condition's")
 
 
-def condition_rating(condition: Condition, args: argparse.Namespace
-                     ) -> tuple[ConditionRating | None, str]:
-    """The MIL-F-8785C rating of a condition, or None and the reason it is not rated.
+def rating_request(args: argparse.Namespace, condition: Condition) -> dict[str, str | None]:
+    """The MIL-F-8785C context asked for with ``--class/--category/--phase``, checked now.
 
-    A context the file does not give (no class, no category) leaves the condition unrated,
-    with the reason; a context given on the command line that MIL-F-8785C does not have is
-    the user's mistake (SmallpertError).
+    Called before the analysis, so that a class, category or phase MIL-F-8785C does not
+    have (or a request that still leaves the class or category unknown) is a one-line error
+    before any long computation. Returns the keyword arguments of
+    :func:`analysis.flying_qualities.condition.rating_or_reason`.
     """
-    from analysis.errors import SmallpertError
-    from analysis.flying_qualities.condition import rate_condition
+    request = {"aircraft_class": getattr(args, "aircraft_class", None),
+               "category": getattr(args, "category", None), "phase": getattr(args, "phase", None)}
+    if any(request.values()):
+        from analysis.flying_qualities.condition import flight_context
 
-    given = {"aircraft_class": getattr(args, "aircraft_class", None),
-             "category": getattr(args, "category", None), "phase": getattr(args, "phase", None)}
-    try:
-        return rate_condition(condition, **given), ""
-    except SmallpertError as error:
-        if any(given.values()):
-            raise
-        return None, str(error)
+        flight_context(condition, request["aircraft_class"], request["category"],
+                       request["phase"])
+    return request

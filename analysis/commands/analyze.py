@@ -7,7 +7,7 @@ import argparse
 from analysis.commands import (
     add_aircraft_arguments,
     add_rating_arguments,
-    condition_rating,
+    rating_request,
     selected_condition,
 )
 
@@ -33,14 +33,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     import sys
 
+    from analysis.flying_qualities.condition import rating_or_reason
     from analysis.linear.condition import analyze_condition, divergence_statement
     from analysis.output import check_output_directory
     from analysis.reports.linear_report import write_report
 
     check_output_directory(args.out)
     aircraft, condition = selected_condition(args)
+    request = rating_request(args, condition)
     analysis = analyze_condition(aircraft, condition)
-    rating, unrated = condition_rating(condition, args)
+    rating, unrated = rating_or_reason(condition, **request)
     for reason in analysis.omitted.values():
         print(f"smallpert analyze: {reason}", file=sys.stderr)
     written = write_report(analysis, args.out, figures=not args.no_figures, rating=rating,

@@ -5,7 +5,12 @@ from __future__ import annotations
 import argparse
 import re
 
-from analysis.commands import add_aircraft_arguments, add_rating_arguments, selected_condition
+from analysis.commands import (
+    add_aircraft_arguments,
+    add_rating_arguments,
+    rating_request,
+    selected_condition,
+)
 
 __all__ = ["FORMAT_NAMES", "checked_date", "checked_format", "register", "run"]
 
@@ -86,14 +91,8 @@ def run(args: argparse.Namespace) -> int:
     date = checked_date(args.date)
     check_output_directory(args.out)
     aircraft, condition = selected_condition(args)
-    rating_flags = (args.aircraft_class, args.category, args.phase)
-    if any(rating_flags):  # a context MIL-F-8785C does not have: said before the analysis
-        from analysis.flying_qualities.condition import flight_context
-
-        flight_context(condition, *rating_flags)
-    context = HandoutContext.for_condition(
-        aircraft, condition, date, {"aircraft_class": args.aircraft_class,
-                                    "category": args.category, "phase": args.phase})
+    context = HandoutContext.for_condition(aircraft, condition, date,
+                                           rating_request(args, condition))
     for reason in context.analysis.omitted.values():
         print(f"smallpert handout: {reason}", file=sys.stderr)
     for path in write_handout(context, args.out, fmt):

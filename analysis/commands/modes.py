@@ -7,7 +7,7 @@ import argparse
 from analysis.commands import (
     add_aircraft_arguments,
     add_rating_arguments,
-    condition_rating,
+    rating_request,
     selected_condition,
 )
 
@@ -39,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from analysis.errors import SmallpertError, printable
+    from analysis.flying_qualities.condition import rating_json, rating_or_reason
     from analysis.linear.modes import modes_of
     from analysis.linear.published import TRUST_MARKS, compare_published
     from analysis.linear.statespace import lateral_system, longitudinal_system
@@ -53,6 +54,7 @@ def run(args: argparse.Namespace) -> int:
                                  f"one of {', '.join(FORMATS)}")
         check_output_file(args.save, "--save")
     aircraft, condition = selected_condition(args)
+    request = rating_request(args, condition)
     result, models = {}, {}
     for family, build in (("longitudinal", longitudinal_system), ("lateral", lateral_system)):
         if not getattr(condition, f"has_{family}"):
@@ -62,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         model = models[family] = build(condition, extended=args.extended)
         result[family] = modes_of(model)
     published = compare_published(condition, result)
-    rating, unrated = condition_rating(condition, args)
+    rating, unrated = rating_or_reason(condition, **request)
     if args.save:
         from analysis.linear.export import save_models
 
@@ -78,11 +80,7 @@ def run(args: argparse.Namespace) -> int:
         handling = [row.to_json() for row in published if not row.mode]
         if handling:
             document["handling"] = handling
-        if rating is not None:
-            document["flying_qualities"] = {key: value for key, value in rating.to_json().items()
-                                            if key != "modes"}
-        else:
-            document["flying_qualities"] = {"level": None, "reason": unrated}
+        document["flying_qualities"] = rating_json(rating, unrated)
         print(json_text(document))
         return 0
     for family, modes in result.items():

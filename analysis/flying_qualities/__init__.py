@@ -44,6 +44,7 @@ from analysis.flying_qualities.levels import (
 )
 from analysis.flying_qualities.load_factor import (
     control_anticipation_parameter,
+    handling_figures,
     load_factor_per_alpha,
     load_factor_per_alpha_from_derivatives,
     load_factor_per_alpha_from_lift,
@@ -62,6 +63,7 @@ __all__ = [
     "LimitCheck",
     "Specification",
     "control_anticipation_parameter",
+    "handling_figures",
     "level_name",
     "load_factor_per_alpha",
     "load_factor_per_alpha_from_derivatives",

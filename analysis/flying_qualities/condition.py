@@ -25,16 +25,12 @@ Examples
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 from analysis.errors import SmallpertError
 from analysis.flying_qualities.levels import FlyingQualitiesRating, level_name, rate
-from analysis.flying_qualities.load_factor import (
-    load_factor_per_alpha_from_derivatives,
-    pitch_acceleration_per_load_factor,
-)
+from analysis.flying_qualities.load_factor import handling_figures
 from analysis.flying_qualities.metrics import (
     QUANTITY_UNITS,
     FlyingQualityMetrics,
@@ -42,7 +38,8 @@ from analysis.flying_qualities.metrics import (
 )
 from analysis.flying_qualities.tables import Specification, load_specification
 
-__all__ = ["CRITERION_MODES", "ConditionRating", "flight_context", "rate_condition"]
+__all__ = ["CRITERION_MODES", "ConditionRating", "flight_context", "rate_condition",
+           "rating_json", "rating_or_reason"]
 
 #: The mode whose figures each criterion judges (for the ambiguity of its name).
 CRITERION_MODES: dict[str, str] = {
@@ -105,6 +102,20 @@ class ConditionRating:
         return {key: modes[name].ambiguous for key, name in CRITERION_MODES.items()
                 if name in modes and modes[name].ambiguous}
 
+    @property
+    def missing_figure(self) -> str:
+        """Why n/α or a CAP is missing: no longitudinal model, or no steady response."""
+        return ("not computed (no longitudinal model)" if self.longitudinal is None
+                else "undefined (no steady response to the pitch control)")
+
+    def level_sentence(self) -> str:
+        """The condition's Level (its worst criterion) and the criteria that decide it."""
+        r = self.rating
+        deciding = [x.title for x in r.ratings if x.level is not None and x.level == r.level]
+        return ("Level of the condition (its worst criterion): "
+                + ("not rated" if r.level is None else
+                   f"{level_name(r.level)}, from {', '.join(deciding)}") + ".")
+
     def to_json(self) -> dict:
         """Return the record: context, modes, n/α and CAP, and per criterion its rating."""
         rating = self.rating.to_json()
@@ -145,33 +156,13 @@ class ConditionRating:
                  "(rad/s)²/(g/rad)"),
                 ("CR-2144's CAP θ̈(0)/Δn", self.pitch_acceleration_per_load_factor,
                  "(rad/s²)/g")):
-            missing = ("not computed (no longitudinal model)" if self.longitudinal is None
-                       else "undefined (no steady response to the pitch control)")
             lines.append(f"- {label}: " + (f"{value:.4g} {unit}" if value is not None
-                                           else missing))
-        lines += ["", r.to_markdown().rstrip("\n"), ""]
-        deciding = [x.title for x in r.ratings if x.level is not None and x.level == r.level]
-        lines.append("Level of the condition (its worst criterion): "
-                     + ("not rated" if r.level is None else
-                        f"{level_name(r.level)}, from {', '.join(deciding)}") + ".")
+                                           else self.missing_figure))
+        lines += ["", r.to_markdown().rstrip("\n"), "", self.level_sentence()]
         for key, why in self.mode_ambiguities().items():
             lines.append(f"\nNote: {r[key].title} judges the {CRITERION_MODES[key]}, "
                          f"whose name is ambiguous: {why}.")
         return "\n".join(lines) + "\n"
-
-
-def _defined(compute: Callable[[], float]) -> float | None:
-    """The value of a steady-state formula, or None where the data leave it undefined.
-
-    A degenerate aircraft (no pitch control power, no lift slope, overflowing derivatives)
-    has no steady response to the elevator: the quotient is 0/0 or overflows. The figure
-    is then missing, and every criterion that needs it is "not rated" with that reason.
-    """
-    try:
-        value = float(compute())
-    except (ZeroDivisionError, OverflowError):
-        return None
-    return value if math.isfinite(value) else None
 
 
 def _figure(value: float | None, unit: str, definition: str) -> dict:
@@ -252,13 +243,37 @@ def rate_condition(
     if condition.has_longitudinal:
         longitudinal = modes_of(longitudinal_system(condition))
         d, U0, g = condition.longitudinal, condition.U0, condition.g
-        n_alpha = _defined(lambda: load_factor_per_alpha_from_derivatives(d, U0=U0, g=g))
-        cap_cr2144 = _defined(lambda: pitch_acceleration_per_load_factor(
-            Zw=d["Zw"], Mw=d["Mw"], Mwdot=d["Mwdot"], Mq=d["Mq"], Zde=d["Zde"], Mde=d["Mde"],
-            U0=U0, g=g, Zq=d["Zq"], Zwdot=d["Zwdot"]))
+        n_alpha, cap_cr2144 = handling_figures(d, U0=U0, g=g)
     if condition.has_lateral:
         lateral = modes_of(lateral_system(condition))
     metrics = metrics_from_modes(longitudinal, lateral, load_factor_per_alpha=n_alpha)
     rating = rate(metrics, chosen["class"], chosen["category"], chosen["phase"], spec)
     return ConditionRating(aircraft.name, condition.name, source, longitudinal, lateral,
                            n_alpha, cap_cr2144, metrics, rating)
+
+
+def rating_or_reason(condition: Any, *, aircraft_class: str | None = None,
+                     category: str | None = None, phase: str | None = None
+                     ) -> tuple[ConditionRating | None, str]:
+    """:func:`rate_condition`, or None and the reason the condition is not rated.
+
+    A context the file does not give (no class, no category) and the request does not
+    either leaves the condition unrated, with the reason; a context asked for that
+    MIL-F-8785C does not have, or that still lacks a class or category, is the user's
+    mistake (SmallpertError).
+    """
+    try:
+        return rate_condition(condition, aircraft_class=aircraft_class, category=category,
+                              phase=phase), ""
+    except SmallpertError as error:
+        if aircraft_class or category or phase:
+            raise
+        return None, str(error)
+
+
+def rating_json(rating: ConditionRating | None, reason: str = "") -> dict:
+    """The ``flying_qualities`` record of ``modes --json`` and ``summary.json``: the rating
+    without its modes (listed beside it), or ``{"level": null, "reason": ...}``."""
+    if rating is None:
+        return {"level": None, "reason": reason}
+    return {key: value for key, value in rating.to_json().items() if key != "modes"}

@@ -35,6 +35,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any, TypeAlias
 
@@ -43,6 +44,7 @@ Real: TypeAlias = Any
 
 __all__ = [
     "control_anticipation_parameter",
+    "handling_figures",
     "load_factor_per_alpha",
     "load_factor_per_alpha_from_derivatives",
     "load_factor_per_alpha_from_lift",
@@ -90,6 +92,39 @@ def load_factor_per_alpha_from_derivatives(derivatives: Mapping[str, float], *, 
                                  Mq=derivatives["Mq"], Zde=derivatives["Zde"],
                                  Mde=derivatives["Mde"], Zq=derivatives.get("Zq", 0.0),
                                  U0=U0, g=g)
+
+
+def handling_figures(derivatives: Mapping[str, float], *, U0: float, g: float
+                     ) -> tuple[float | None, float | None]:
+    """Return (n/α, CR-2144's CAP θ̈(0⁺)/Δn_ss) of a dict of derivatives, None where undefined.
+
+    A degenerate aircraft (no pitch control power, no lift slope, overflowing derivatives)
+    has no steady response to the elevator: the quotients are 0/0 or overflow, and the
+    figure is missing rather than a division error or a non-finite number.
+
+    Examples
+    --------
+    >>> d = {"Zw": -0.936, "Mw": -0.00827, "Mwdot": -0.00152, "Mq": -0.694, "Zde": -13.4,
+    ...      "Mde": -4.19, "Zq": 0.0, "Zwdot": 0.0}
+    >>> [round(x, 4) for x in handling_figures(d, U0=227.832, g=32.174)]
+    [6.3786, 0.3915]
+    >>> handling_figures(dict.fromkeys(d, 0.0), U0=227.832, g=32.174)
+    (None, None)
+    """
+    d = derivatives
+    figures = (
+        lambda: load_factor_per_alpha_from_derivatives(d, U0=U0, g=g),
+        lambda: pitch_acceleration_per_load_factor(
+            Zw=d["Zw"], Mw=d["Mw"], Mwdot=d.get("Mwdot", 0.0), Mq=d["Mq"], Zde=d["Zde"],
+            Mde=d["Mde"], U0=U0, g=g, Zq=d.get("Zq", 0.0), Zwdot=d.get("Zwdot", 0.0)))
+    values: list[float | None] = []
+    for figure in figures:
+        try:
+            value = float(figure())
+        except (ZeroDivisionError, OverflowError):
+            value = math.nan
+        values.append(value if math.isfinite(value) else None)
+    return values[0], values[1]
 
 
 def load_factor_per_alpha_from_lift(*, dynamic_pressure: float, S: float, CL_alpha: float,

@@ -25,7 +25,6 @@ from analysis.documents import (
     Text,
 )
 from analysis.documents.model import Block, Inline
-from analysis.flying_qualities.levels import level_name
 from analysis.handout.context import VALIDITY_TOLERANCE, HandoutContext, Unavailable
 from analysis.handout.derivation import derivation_sections
 from analysis.linear.condition import FamilyAnalysis, display_name, divergence_statement
@@ -345,10 +344,9 @@ def flying_qualities_section(context: HandoutContext) -> Section:
                (r"CR-2144's CAP $\ddot\theta(0)/\Delta n$",
                 rating.pitch_acceleration_per_load_factor, "(rad/s²)/g")]
     items: list[Inline] = [
-        [label, ": ", Text("not computed (no longitudinal model)" if value is None
+        [label, ": ", Text(rating.missing_figure if value is None
                            else f"{format_number(value)} {unit}")]
         for label, value, unit in figures]
-    deciding = [x.title for x in r.ratings if x.level is not None and x.level == r.level]
     rows: list[list[Inline]] = []
     for x in r.ratings:
         c = x.limit
@@ -369,9 +367,7 @@ def flying_qualities_section(context: HandoutContext) -> Section:
               caption=Text(f"MIL-F-8785C Levels of {context.aircraft.name}, condition "
                            f"{context.condition.name}"), align="lllrl",
               notes=[Text("Sources: " + "; ".join(citations) + ".")]),
-        Paragraph(Text("Level of the condition (its worst criterion): "
-                       + ("not rated" if r.level is None else
-                          f"{level_name(r.level)}, from {', '.join(deciding)}") + ".")),
+        Paragraph(Text(rating.level_sentence())),
     ])
 
 

@@ -131,16 +131,10 @@ class HandoutContext:
     def flying_qualities(self) -> Any:
         """The condition's MIL-F-8785C rating (a ConditionRating), or why there is none
         (no class or category in the file or the request)."""
-        from analysis.flying_qualities.condition import rate_condition
+        from analysis.flying_qualities.condition import rating_or_reason
 
-        try:
-            given = self.rating_context
-            return rate_condition(self.condition, aircraft_class=given.get("aircraft_class"),
-                                  category=given.get("category"), phase=given.get("phase"))
-        except SmallpertError as error:
-            if any(self.rating_context.values()):
-                raise
-            return Unavailable(f"not rated: {error}")
+        rating, reason = rating_or_reason(self.condition, **self.rating_context)
+        return rating if rating is not None else Unavailable(f"not rated: {reason}")
 
     @cached_property
     def validity(self) -> ValidityStudy | Unavailable:

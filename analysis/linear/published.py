@@ -104,22 +104,11 @@ def _handling(condition: Any, modes: Mapping[str, ModeSet], quantity: str
         return None, "no longitudinal data"
     if condition.given_state_space("longitudinal") is not None:
         return None, "the condition gives matrices, not the derivatives n/alpha needs"
-    from analysis.flying_qualities import (
-        load_factor_per_alpha_from_derivatives,
-        pitch_acceleration_per_load_factor,
-    )
+    from analysis.flying_qualities import handling_figures
 
-    d, U0, g = condition.longitudinal, condition.U0, condition.g
-    try:
-        if quantity == "n_alpha":
-            value = load_factor_per_alpha_from_derivatives(d, U0=U0, g=g)
-        else:
-            value = pitch_acceleration_per_load_factor(
-                Zw=d["Zw"], Mw=d["Mw"], Mwdot=d["Mwdot"], Mq=d["Mq"], Zde=d["Zde"],
-                Mde=d["Mde"], U0=U0, g=g, Zq=d["Zq"], Zwdot=d["Zwdot"])
-    except (ZeroDivisionError, OverflowError):
-        value = math.nan
-    if not math.isfinite(value):
+    n_alpha, cap = handling_figures(condition.longitudinal, U0=condition.U0, g=condition.g)
+    value = n_alpha if quantity == "n_alpha" else cap
+    if value is None:
         return None, "undefined: the derivatives give no steady response to the pitch control"
     return value, ""
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from analysis.flying_qualities.condition import rating_json
 from analysis.linear.condition import (
     RATE_CHANNELS,
     SEED_CHANNELS,
@@ -62,8 +63,7 @@ def summary_dict(analysis: ConditionAnalysis, figures: list[str], rating: Any = 
         "data_notes": analysis.data_notes,
         "omitted": analysis.omitted,
         "figures": figures,
-        "flying_qualities": ({k: v for k, v in rating.to_json().items() if k != "modes"}
-                             if rating is not None else {"level": None, "reason": unrated}),
+        "flying_qualities": rating_json(rating, unrated),
         **families,
     }
 
