@@ -2,20 +2,27 @@
 
 from __future__ import annotations
 
+import warnings
+
 import control as ct
 import numpy as np
 import pytest
 from control_fixtures import fc1_loops, fc1_models, lateral_plant, longitudinal_plant
 
+from analysis.closed_loop.channels import ACTUATOR_LAGS, CHANNELS
 from analysis.closed_loop.evaluation import LOOP_NAMES
 from analysis.closed_loop.loops import (
     Feedback,
     Gains,
+    Interconnection,
     build_loop,
+    connect,
+    loop_blocks,
     pid_controller,
     select_states,
     washout_controller,
 )
+from analysis.closed_loop.lqr import LQR_SETS, design_lqr, lqr_blocks
 from analysis.closed_loop.metrics import dc_gain
 
 
@@ -30,6 +37,68 @@ def test_hand_typed_plants_match_the_project_models():
     np.testing.assert_allclose(models["longitudinal"].B, lon.B, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(lat.A, lateral_plant().A, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(lat.B, lateral_plant().B, rtol=1e-12, atol=1e-15)
+
+
+def _python_control(loop: Interconnection) -> ct.StateSpace:
+    return ct.interconnect(loop.blocks, inplist=list(loop.inputs), outlist=list(loop.outputs),
+                           inputs=list(loop.inputs), outputs=list(loop.outputs),
+                           check_unused=False, name=loop.name)
+
+
+def _assert_same_system(ours: ct.StateSpace, theirs: ct.StateSpace) -> None:
+    assert ours.state_labels == theirs.state_labels
+    assert ours.input_labels == theirs.input_labels
+    assert ours.output_labels == theirs.output_labels
+    for m in "ABCD":
+        mine, other = getattr(ours, m), getattr(theirs, m)
+        # the same linear algebra by two routes: they agree to rounding (largest difference
+        # measured 1.8e-16 of the largest entry over all 37 systems; 1e-12 leaves room for
+        # another BLAS's order of summation, and a wrong connection is an O(1) error)
+        scale = max(1.0, float(np.max(np.abs(other), initial=0.0)))
+        np.testing.assert_allclose(mine, other, rtol=0.0, atol=1e-12 * scale, err_msg=m)
+
+
+def _interconnections() -> list[tuple[str, Interconnection]]:
+    """Every channel's closed loop and every break point, and every LQR set's, with gains
+    of both signs and all three PID terms (so no block is left out of the comparison)."""
+    models = fc1_models()
+    cases = []
+    for channel in CHANNELS:
+        plant = select_states(models[channel.model], channel.states)
+        gains = {f.name: Gains(kp=0.8 * (k + 1), ki=-0.3, kd=0.2, tf=0.05, b=0.6, tw=1.0)
+                 for k, f in enumerate(channel.feedbacks)}
+        for point in (None, *(f.name for f in channel.feedbacks)):
+            cases.append((f"{channel.name}/{point}", loop_blocks(
+                plant, channel.feedbacks, gains, ACTUATOR_LAGS, break_at=point)))
+    for lqr_set in LQR_SETS:
+        plant = models[lqr_set.model]
+        k = design_lqr(plant, lqr_set)
+        for point in (None, *lqr_set.inputs):
+            cases.append((f"{lqr_set.name}/{point}",
+                          lqr_blocks(plant, lqr_set, k, break_at=point)))
+    return cases
+
+
+@pytest.mark.parametrize(("name", "loop"), _interconnections(),
+                         ids=[name for name, _ in _interconnections()])
+def test_connect_is_python_controls_interconnect(name, loop):
+    # Two routes to every loop the project builds: connect's closed-form star product and
+    # control.interconnect, on the same blocks.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # python-control's unused-signal notes
+        theirs = _python_control(loop)
+    _assert_same_system(connect(loop), theirs)
+
+
+def test_connect_refuses_ambiguous_signals():
+    g = ct.ss([[-1.0]], [[1.0]], [[1.0]], 0, inputs=["u"], outputs=["y"], name="g")
+    h = ct.ss([[-2.0]], [[1.0]], [[1.0]], 0, inputs=["u"], outputs=["y"], name="h")
+    with pytest.raises(ValueError, match="output of two blocks"):
+        connect(Interconnection([g, h], ("u",), ("y",), "x"))
+    with pytest.raises(ValueError, match="also a block output"):
+        connect(Interconnection([g], ("y",), ("y",), "x"))
+    with pytest.raises(ValueError, match="no block has"):
+        connect(Interconnection([g], ("u",), ("z",), "x"))
 
 
 def test_pid_frequency_response_is_the_textbook_law():

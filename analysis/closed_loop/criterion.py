@@ -23,6 +23,8 @@ from numpy.typing import NDArray
 
 from analysis.closed_loop.loops import Feedback
 from analysis.closed_loop.modal import (
+    Modes,
+    decays,
     decompose,
     frequency_response,
     step_response,
@@ -32,12 +34,14 @@ from analysis.closed_loop.modal import (
 from analysis.closed_loop.requirements import Requirements
 
 __all__ = ["BANDWIDTH_SWEEP", "DESIGN_SWEEP", "MARGIN_PENALTY", "PERFORMANCE_PENALTY",
-           "STABILITY_BARRIER", "SWEEP", "AffineSystem", "Compact", "Measures", "Problem",
+           "STABILITY_BARRIER", "SWEEP", "UNSTABLE_COST", "AffineSystem", "Compact",
+           "Measures", "Problem",
            "affine_system", "break_signals", "crossings", "feasible", "lowest_gain",
            "margin_shortfall", "measures", "penalised_cost", "shortfalls", "start_cost",
            "sweep_margins"]
 
 STABILITY_BARRIER = -0.001  # 1/s: a design with a pole right of this is rejected outright
+UNSTABLE_COST = 1e6  # the cost of such a design at least (see penalised_cost)
 MARGIN_PENALTY = 1e6  # weight of a squared relative margin shortfall
 PERFORMANCE_PENALTY = 1e4  # weight of a squared relative shortfall of the other requirements
 SWEEP = np.logspace(-4.0, 3.0, 700)  # rad/s, for sweep_margins
@@ -264,19 +268,92 @@ class Measures:
 
 def measures(g: NDArray[np.float64], problem: Problem) -> Measures | None:
     """The candidate's criterion J and requirement figures; None if not stable enough."""
+    found = _measure(g, problem)
+    return found if isinstance(found, Measures) else None
+
+
+def _measure(g: NDArray[np.float64], problem: Problem) -> Measures | float:
+    """:func:`measures`, or the spectral abscissa (1/s) of a candidate not stable enough
+    (what the barrier of :func:`penalised_cost` needs, without a second decomposition)."""
     a, b, c, d = problem.closed.at(g)
     modes = decompose(a)
     abscissa = modes.abscissa
     if not abscissa < STABILITY_BARRIER:
-        return None
+        return abscissa if math.isfinite(abscissa) else 1e6
     # inputs 0 command, 1 disturbance; outputs 0 error, 1 measured (see Compact)
-    x_ss = -np.linalg.solve(a, b[:, :2])
+    x_ss = np.asarray(-np.linalg.solve(a, b[:, :2]), dtype=np.float64)
     # ISTSE is finite only if both errors vanish in steady state; a loop that leaves one
     # (an outer gain of zero) gets an infinite criterion, which the optimizer then avoids
     residual = float(np.max(np.abs(c[0] @ x_ss + d[0, :2])))
-    if residual > 1e-6:
-        criterion = math.inf
+    final = float(c[1] @ x_ss[:, 0] + d[1, 0])
+    final = final if abs(final) > 1e-12 else 1.0
+    required = problem.requirements.bandwidth_rad_s
+    sweep = BANDWIDTH_SWEEP[:int(np.searchsorted(BANDWIDTH_SWEEP, required, side="right")) + 1]
+    if modes.reliable:
+        criterion, margins, step, command = _modal_responses(modes, b, c, d, x_ss, residual,
+                                                             problem, sweep)
     else:
+        criterion, margins, step, command = _general_responses(modes, b, c, d, residual,
+                                                               problem, sweep)
+    overshoot = max(0.0, 100.0 * (float(np.max(step)) / final - 1.0))
+    floor = (lowest_gain(command, sweep, required) if abs(command[0]) > 0.0 else 0.0)
+    weight = 1.0
+    if "kb" in problem.names:
+        kp, kb = g[0], g[problem.names.index("kb")]
+        weight = kb / kp if kp != 0.0 else 1.0
+    return Measures(criterion, tuple(margins), abscissa, overshoot, floor, weight)
+
+
+Responses = tuple[float, list[tuple[float, float, float]], NDArray[np.float64],
+                  NDArray[np.complex128]]
+
+
+def _modal_responses(modes: Modes, b: NDArray[np.float64], c: NDArray[np.float64],
+                     d: NDArray[np.float64], x_ss: NDArray[np.float64], residual: float,
+                     problem: Problem, sweep: NDArray[np.float64]) -> Responses:
+    """Criterion, margins, step and command frequency response from one decomposition:
+    the residues of every input and output the cost reads are two matrix products
+    (C·V and V⁻¹·[x_ss, B]), and each response a sum over them (see modal)."""
+    lam = modes.eigenvalues
+    cv = c @ modes.vectors  # row k: c_k·V
+    wx = modes.inverse @ x_ss  # V⁻¹·x_ss of the command and the disturbance
+    wb = modes.inverse @ b  # V⁻¹·b of every input
+    criterion = math.inf
+    if residual <= 1e-6:
+        # e(t) = Σ r_k e^{λ_k t}, r = −(c_err·V)∘(V⁻¹·x_ss): Σ_jk r_j r̄_k · 2/(−(λ_j + λ̄_k))³
+        kernel = 2.0 / (-(lam[:, None] + lam.conj()[None, :])) ** 3
+        r = -(cv[0][:, None] * wx)
+        criterion = float((np.outer(r[:, 0], r[:, 0].conj()) * kernel).sum().real
+                          + problem.ratio**2
+                          * (np.outer(r[:, 1], r[:, 1].conj()) * kernel).sum().real)
+    resolvent = 1.0 / (1j * DESIGN_SWEEP[:, None] - lam)
+    margins = []
+    for k in range(2, 2 + problem.breaks):
+        residues = cv[k] * wb[:, k]
+        dk = float(d[k, k])
+
+        def loop_gain(w: NDArray[np.float64], h: NDArray[np.complex128] = residues,
+                      dk: float = dk) -> NDArray[np.complex128]:
+            t = (h / (1j * np.asarray(w, dtype=float)[:, None] - lam)).sum(axis=1) + dk
+            return np.asarray(-t / (1.0 + t))
+
+        t = (resolvent * residues).sum(axis=1) + dk
+        margins.append(crossings(-t / (1.0 + t), DESIGN_SWEEP, loop_gain))
+    # y(t) = y_ss − Σ q_k e^{λ_k t}, q = (c_y·V)∘(V⁻¹·x_ss) (see modal.step_response)
+    y_ss = float(c[1] @ x_ss[:, 0]) + float(d[1, 0])
+    step = y_ss - (decays(problem.times, lam) * (cv[1] * wx[:, 0])).sum(axis=1).real
+    command = ((cv[1] * wb[:, 0]) / (1j * sweep[:, None] - lam)).sum(axis=1) + float(d[1, 0])
+    return criterion, margins, np.asarray(step), np.asarray(command)
+
+
+def _general_responses(modes: Modes, b: NDArray[np.float64], c: NDArray[np.float64],
+                       d: NDArray[np.float64], residual: float, problem: Problem,
+                       sweep: NDArray[np.float64]) -> Responses:
+    """:func:`_modal_responses` where the eigenvectors are not trusted: the functions of
+    modal, each falling back to polynomials, the matrix exponential and Lyapunov equations."""
+    a = modes.a
+    criterion = math.inf
+    if residual <= 1e-6:
         criterion = (time_weighted_ise(a, b[:, [0]], c[[0], :], d[[0], [0]], modes=modes)
                      + problem.ratio**2 * time_weighted_ise(a, b[:, [1]], c[[0], :],
                                                             d[[0], [1]], modes=modes))
@@ -287,22 +364,12 @@ def measures(g: NDArray[np.float64], problem: Problem) -> Measures | None:
         def loop_gain(w: NDArray[np.float64], h: Any = closed_transfer
                       ) -> NDArray[np.complex128]:
             t = h(w)
-            return -t / (1.0 + t)
+            return np.asarray(-t / (1.0 + t))
 
         margins.append(crossings(loop_gain(DESIGN_SWEEP), DESIGN_SWEEP, loop_gain))
     step = step_response(modes, b[:, 0], c[1], float(d[1, 0]), problem.times)
-    final = float(c[1] @ x_ss[:, 0] + d[1, 0])
-    final = final if abs(final) > 1e-12 else 1.0
-    overshoot = max(0.0, 100.0 * (float(np.max(step)) / final - 1.0))
-    required = problem.requirements.bandwidth_rad_s
-    sweep = BANDWIDTH_SWEEP[:int(np.searchsorted(BANDWIDTH_SWEEP, required, side="right")) + 1]
     command = frequency_response(modes, b[:, 0], c[1], float(d[1, 0]), sweep)
-    floor = (lowest_gain(command, sweep, required) if abs(command[0]) > 0.0 else 0.0)
-    weight = 1.0
-    if "kb" in problem.names:
-        kp, kb = g[0], g[problem.names.index("kb")]
-        weight = kb / kp if kp != 0.0 else 1.0
-    return Measures(criterion, tuple(margins), abscissa, overshoot, floor, weight)
+    return criterion, margins, step, command
 
 
 def shortfalls(m: Measures, req: Requirements, headroom: bool
@@ -337,12 +404,9 @@ def shortfalls(m: Measures, req: Requirements, headroom: bool
 
 def penalised_cost(g: NDArray[np.float64], problem: Problem, *,
                     performance_weight: float = PERFORMANCE_PENALTY) -> float:
-    m = measures(g, problem)
-    if m is None:
-        a = problem.closed.at(g)[0]
-        abscissa = float(np.max(np.linalg.eigvals(a).real)) if np.all(np.isfinite(a)) \
-            else 1e6
-        return 1e6 + 1e3 * min(abscissa - STABILITY_BARRIER, 1e3)
+    m = _measure(g, problem)
+    if not isinstance(m, Measures):
+        return UNSTABLE_COST + 1e3 * min(m - STABILITY_BARRIER, 1e3)
     margins, performance = shortfalls(m, problem.requirements, headroom=True)
     criterion = math.log(max(m.criterion, 1e-300)) if math.isfinite(m.criterion) else 1e4
     # quadratic far from the requirement, linear near it (so that the optimum does not sit
@@ -356,7 +420,7 @@ def start_cost(g: NDArray[np.float64], problem: Problem) -> float:
     a, b, c, d = problem.closed.at(g)
     modes = decompose(a)
     if not modes.abscissa < STABILITY_BARRIER:
-        return 1e6 + 1e3 * min(modes.abscissa - STABILITY_BARRIER, 1e3)
+        return UNSTABLE_COST + 1e3 * min(modes.abscissa - STABILITY_BARRIER, 1e3)
     x_ss = -np.linalg.solve(a, b[:, :2])
     if float(np.max(np.abs(c[0] @ x_ss + d[0, :2]))) > 1e-6:
         return 1e5

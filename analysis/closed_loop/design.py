@@ -22,10 +22,13 @@ Method (deterministic, no random starts):
    must lie left of −0.001 1/s (a barrier). Nelder–Mead on gains scaled by its start, the
    best of a fixed grid of classical PID starts (crossover ω_c on 7 points from 0.01 to
    10 rad/s, |kp| = 1/|G(jω_c)|, |ki| = |kp|·ω_c·{1/4, 1}, |kd| = |kp|·{1/2, 2}/ω_c, b = 1,
-   every sign pattern), at most 250 iterations, and a restart of half as many if that ends
-   short of a requirement; if it still does, a seeded differential evolution over signed
-   log-gains and a second Nelder–Mead polish, and the better design is kept. A loop
-   whose requirements no gains meet keeps its best compromise, margins first (a last
+   every sign pattern), at most 250 iterations, stopping when the simplex spans less than
+   0.1 % of the start's gains and 1e-4 of the cost (ln J: 0.01 % of the criterion), and a
+   restart of half as many if that ends short of a requirement; if it still does, a
+   seeded differential evolution over signed log-gains, whose result is polished by a
+   second Nelder–Mead if it beats the local search (or if that found nothing stable
+   enough), and the better design is kept. A loop whose requirements no gains meet keeps
+   its best compromise, margins first (for a stable design that misses a margin, a last
    polish with the other requirements weighted a hundred times less is kept if it misses
    the margins by less), and its evaluation says which requirement it misses. States
    that no loop feeds back (ψ while only the inner loops exist) are left out of that
@@ -42,6 +45,7 @@ the closed loop and one of each opened loop.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Callable, Mapping, MutableMapping, Sequence
 from dataclasses import replace
 from typing import Any
@@ -63,6 +67,7 @@ from analysis.closed_loop.criterion import (
     break_signals,
     feasible,
     margin_shortfall,
+    measures,
     penalised_cost,
     start_cost,
 )
@@ -84,6 +89,8 @@ DUTCH_ROLL_DAMPING = 0.3
 WASHOUT_TIME = 1.0  # s
 DERIVATIVE_FILTER = 0.05  # s, the derivative filter time constant tf
 MAX_ITERATIONS = 250
+X_TOLERANCE = 1e-3  # Nelder–Mead's step on the scaled gains (0.1 % of the start's gain)
+F_TOLERANCE = 1e-4  # and on the cost, whose criterion term is ln J (0.01 % of J)
 GLOBAL_GENERATIONS = 15  # differential-evolution generations of the fallback stage
 GLOBAL_POPULATION = 5  # per gain
 #: Step sizes of the design criterion (plant units), the same as the report's steps.
@@ -109,6 +116,7 @@ def design_settings() -> dict[str, Any]:
                          "plant input (exact, from the closed loop's modes)",
             "derivative_filter_s": DERIVATIVE_FILTER, "washout_s": WASHOUT_TIME,
             "dutch_roll_damping": DUTCH_ROLL_DAMPING, "max_iterations": MAX_ITERATIONS,
+            "gain_tolerance": X_TOLERANCE, "cost_tolerance": F_TOLERANCE,
             "global_generations": GLOBAL_GENERATIONS,
             "stability_barrier_per_s": STABILITY_BARRIER,
             "margin_penalty": MARGIN_PENALTY, "performance_penalty": PERFORMANCE_PENALTY,
@@ -254,6 +262,17 @@ def _grid_starts(problem: Problem, opened: ct.StateSpace) -> list[NDArray[np.flo
     return starts
 
 
+def _nelder_mead(cost: Callable[[NDArray[np.float64]], float], x0: NDArray[np.float64],
+                 iterations: int, simplex: NDArray[np.float64] | None = None
+                 ) -> scipy.optimize.OptimizeResult:
+    """Nelder–Mead on gains scaled by the start (so that one tolerance fits every gain)."""
+    options: dict[str, Any] = {"maxiter": iterations, "xatol": X_TOLERANCE,
+                               "fatol": F_TOLERANCE}
+    if simplex is not None:
+        options["initial_simplex"] = simplex
+    return scipy.optimize.minimize(cost, x0, method="Nelder-Mead", options=options)
+
+
 def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
                 designed: Mapping[str, Gains]) -> Gains:
     """Return the optimal gains of PID feedback ``index`` of ``channel`` (module docstring)."""
@@ -272,15 +291,11 @@ def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
 
     z0 = np.sign(start)
     simplex = np.vstack([z0] + [z0 + 0.5 * e for e in np.eye(len(names))])
-    result = scipy.optimize.minimize(cost, z0, method="Nelder-Mead",
-                                     options={"maxiter": MAX_ITERATIONS, "xatol": 1e-4,
-                                              "fatol": 1e-6, "initial_simplex": simplex})
+    result = _nelder_mead(cost, z0, MAX_ITERATIONS, simplex)
     best, best_cost = result.x * scale, float(result.fun)
     if not feasible(best, problem):
         # a restart from where the search stopped (a fresh simplex) often finishes the job
-        restart = scipy.optimize.minimize(cost, result.x, method="Nelder-Mead",
-                                          options={"maxiter": MAX_ITERATIONS // 2,
-                                                   "xatol": 1e-4, "fatol": 1e-6})
+        restart = _nelder_mead(cost, result.x, MAX_ITERATIONS // 2)
         if restart.fun < best_cost:
             best, best_cost = restart.x * scale, float(restart.fun)
     if not feasible(best, problem):
@@ -293,22 +308,22 @@ def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
         found = scipy.optimize.differential_evolution(
             lambda z: cost(signed(z)), [(-6.0, 6.0)] * len(names), seed=0,
             maxiter=GLOBAL_GENERATIONS, popsize=GLOBAL_POPULATION, tol=1e-8, polish=False)
-        polished = scipy.optimize.minimize(cost, signed(found.x), method="Nelder-Mead",
-                                           options={"maxiter": MAX_ITERATIONS, "xatol": 1e-4,
-                                                    "fatol": 1e-6})
-        if polished.fun < best_cost:
-            best = polished.x * scale
-    if not feasible(best, problem) and margin_shortfall(best, problem) > 0.0:
-        # No design meets every requirement, and this one misses a margin: margins first.
-        # A last polish with the other requirements weighted 100 times less is kept if it
-        # is closer to the margins.
+        # polished if it lies in a basin better than the local search's, or if the local
+        # search found nothing stable enough (any such point is then as good a start)
+        if found.fun < best_cost or measures(best, problem) is None:
+            polished = _nelder_mead(cost, signed(found.x), MAX_ITERATIONS)
+            if polished.fun < best_cost:
+                best = polished.x * scale
+    if 0.0 < margin_shortfall(best, problem) < math.inf:
+        # No design meets every requirement, and this one, stable, misses a margin: margins
+        # first. A last polish with the other requirements weighted 100 times less is kept
+        # if it is closer to the margins. (A design not stable enough has no margins to
+        # get closer to; on such candidates this cost is the one already minimised.)
         def safe_cost(z: NDArray[np.float64]) -> float:
             return penalised_cost(z * scale, problem,
                                    performance_weight=PERFORMANCE_PENALTY / 100.0)
 
-        safer = scipy.optimize.minimize(safe_cost, best / scale, method="Nelder-Mead",
-                                        options={"maxiter": MAX_ITERATIONS, "xatol": 1e-4,
-                                                 "fatol": 1e-6})
+        safer = _nelder_mead(safe_cost, best / scale, MAX_ITERATIONS)
         if margin_shortfall(safer.x * scale, problem) < margin_shortfall(best, problem):
             best = safer.x * scale
     return _partial_gains(channel, index, designed, names, best, clip_weight=True)[f.name]

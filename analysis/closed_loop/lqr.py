@@ -24,11 +24,16 @@ from analysis.closed_loop.channels import (
     LATERAL_HEADING_STATES,
     LONGITUDINAL_STATES,
 )
-from analysis.closed_loop.loops import first_order_lag, select_states
+from analysis.closed_loop.loops import (
+    Interconnection,
+    connect,
+    first_order_lag,
+    select_states,
+)
 from generated import lateral, longitudinal
 
 __all__ = ["LQR_LOOPS", "LQR_SETS", "LqrLoop", "LqrSet", "build_lqr_loop", "design_lqr",
-           "design_model", "get_lqr_set"]
+           "design_model", "get_lqr_set", "lqr_blocks"]
 
 
 @dataclass(frozen=True)
@@ -162,6 +167,12 @@ def build_lqr_loop(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float
     >>> round(float(cl["theta", "theta_ref"].dcgain()), 9)
     1.0
     """
+    return connect(lqr_blocks(plant, lqr_set, gain, break_at=break_at))
+
+
+def lqr_blocks(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float64], *,
+               break_at: str | None = None) -> Interconnection:
+    """The blocks of :func:`build_lqr_loop`'s loop and its external inputs and outputs."""
     plant = select_states(plant, lqr_set.states)
     n, m, k = plant.nstates, len(lqr_set.inputs), len(lqr_set.tracked)
     outs = [f"{u}_out" if u == break_at else f"{u}_cmd" for u in lqr_set.inputs]
@@ -190,12 +201,9 @@ def build_lqr_loop(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float
                                           output=f"{u}_act", name=f"{u}_actuator"))
             outputs += [f"{u}_cmd", f"{u}_act"]
     if break_at is not None:
-        return ct.interconnect(blocks, inplist=[f"{break_at}_cmd"],
-                               outlist=[f"{break_at}_out"], inputs=[f"{break_at}_cmd"],
-                               outputs=[f"{break_at}_out"], check_unused=False,
-                               name=f"open_{break_at}")
-    return ct.interconnect(blocks, inplist=inputs, outlist=outputs, inputs=inputs,
-                           outputs=outputs, check_unused=False, name="lqr_closed_loop")
+        return Interconnection(blocks, (f"{break_at}_cmd",), (f"{break_at}_out",),
+                               f"open_{break_at}")
+    return Interconnection(blocks, tuple(inputs), tuple(outputs), "lqr_closed_loop")
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ import scipy.linalg
 import scipy.signal
 from numpy.typing import NDArray
 
-__all__ = ["CONDITION_LIMIT", "Modes", "decompose", "frequency_response", "step_response",
+__all__ = ["CONDITION_LIMIT", "Modes", "decays", "decompose", "frequency_response", "step_response",
            "time_weighted_ise", "transfer"]
 
 #: Largest condition number of V for which the modal sums are trusted.
@@ -124,7 +124,7 @@ def frequency_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
     return np.asarray(np.polyval(num[0], 1j * w) / np.polyval(den, 1j * w))
 
 
-def _decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
+def decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
     """exp(λ_k·t_i), with the modes decayed below e^-200 (1e-87) set to exactly zero:
     products of such factors with small residues are subnormal numbers, which slow every
     operation on them a hundredfold, and they are below any double's resolution of y."""
@@ -156,7 +156,7 @@ def step_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
         q = (c @ modes.vectors) * (modes.inverse @ x_ss)
         # an elementwise sum, not a matrix product: OpenBLAS threads a product of this
         # size, which on busy cores costs a thousand times the arithmetic
-        return np.asarray(y_ss - (_decays(t, modes.eigenvalues) * q).sum(axis=1).real)
+        return np.asarray(y_ss - (decays(t, modes.eigenvalues) * q).sum(axis=1).real)
     return np.array([y_ss - float(c @ scipy.linalg.expm(a * x) @ x_ss) for x in t])
 
 
