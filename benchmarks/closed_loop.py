@@ -10,6 +10,9 @@ Prints, measured in one run:
   break point, the step response and the bandwidth floor) against the obvious alternative:
   rebuilding the interconnection with ``control.interconnect`` and calling
   ``control.stability_margins`` at every evaluation;
+- building one loop: the project's closed-form ``connect`` against ``control.interconnect``
+  on the same blocks (every loop the report needs, and the design's affine samples, are
+  built this way);
 - the command end to end (``smallpert control f104a --quiet``, a fresh interpreter:
   imports, design, report), median of three.
 
@@ -26,6 +29,7 @@ import sys
 import time
 import warnings
 
+import control as ct
 import numpy as np
 
 from analysis.aircraft import load_aircraft
@@ -38,27 +42,35 @@ from analysis.closed_loop.design import (
     gain_names,
 )
 from analysis.closed_loop.evaluation import LOOP_NAMES, design_loops
-from analysis.closed_loop.loops import Gains, build_loop, select_states
+from analysis.closed_loop.loops import Gains, Interconnection, connect, loop_blocks, select_states
 from analysis.closed_loop.metrics import loop_margins
 from analysis.closed_loop.modal import time_weighted_ise
 from analysis.linear.statespace import lateral_model, longitudinal_model
 
 
+def _interconnect(loop: Interconnection) -> ct.StateSpace:
+    """The loop built by python-control's own route."""
+    return ct.interconnect(loop.blocks, inplist=list(loop.inputs), outlist=list(loop.outputs),
+                           inputs=list(loop.inputs), outputs=list(loop.outputs),
+                           check_unused=False, name=loop.name)
+
+
 def _naive_cost(plant, channel, g: np.ndarray) -> float:
-    """The command half of the criterion, rebuilding the interconnection at every call and
-    using stability_margins (less work than the design's cost, so the ratio is a floor)."""
+    """The command half of the criterion, rebuilding the interconnection with
+    control.interconnect at every call and using stability_margins (less work than the
+    design's cost, so the ratio is a floor)."""
     f = channel.feedbacks[-1]
     gains = dict(zip(("kp", "ki", "kd"), g[:3], strict=True))
     designed = {channel.feedbacks[0].name: Gains(kp=1.7, tw=WASHOUT_TIME)}
     designed[f.name] = Gains(tf=DERIVATIVE_FILTER, **gains)
-    closed = build_loop(plant, channel.feedbacks, designed, ACTUATOR_LAGS)
+    closed = _interconnect(loop_blocks(plant, channel.feedbacks, designed, ACTUATOR_LAGS))
     if np.max(np.linalg.eigvals(closed.A).real) >= -0.001:
         return 1e3
     sub = closed[f"{f.measured}_error", f"{f.measured}_ref"]
     cost = np.log(time_weighted_ise(sub.A, sub.B, sub.C, sub.D))
     for point in channel.feedbacks:
-        loop_margins(-build_loop(plant, channel.feedbacks, designed, ACTUATOR_LAGS,
-                                 break_at=point.name))
+        loop_margins(-_interconnect(loop_blocks(plant, channel.feedbacks, designed,
+                                                ACTUATOR_LAGS, break_at=point.name)))
     return float(cost)
 
 
@@ -103,6 +115,23 @@ def main() -> None:
     print(f"one optimizer evaluation (roll_hold roll loop, 2 break points): modal "
           f"{1e3 * fast:.2f} ms; interconnect + stability_margins {1e3 * naive:.2f} ms; "
           f"ratio {naive / fast:.1f}x")
+
+    blocks = loop_blocks(plant, channel.feedbacks, design, ACTUATOR_LAGS)
+    n = 200
+    start = time.perf_counter()
+    for _ in range(n):
+        ours = connect(blocks)
+    t_connect = (time.perf_counter() - start) / n
+    m = 20
+    start = time.perf_counter()
+    for _ in range(m):
+        theirs = _interconnect(blocks)
+    t_interconnect = (time.perf_counter() - start) / m
+    difference = max(float(np.max(np.abs(getattr(ours, x) - getattr(theirs, x)), initial=0.0))
+                     for x in "ABCD")
+    print(f"one loop built (roll_hold, {ours.nstates} states, {len(blocks.blocks)} blocks): "
+          f"connect {1e3 * t_connect:.3f} ms; control.interconnect {1e3 * t_interconnect:.2f} "
+          f"ms; ratio {t_interconnect / t_connect:.1f}x; largest difference {difference:.1e}")
 
     times = []
     for _ in range(3):

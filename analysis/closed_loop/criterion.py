@@ -113,22 +113,6 @@ def crossings(response: NDArray[np.complex128], w: NDArray[np.float64],
     upper, lower, pm = math.inf, -math.inf, math.inf
     log_w = np.log(w)
 
-    def refine(i: int, value: Callable[[NDArray[np.complex128]], NDArray[np.float64]]
-               ) -> complex:
-        """L at the interpolated zero of value(L) between samples i and i + 1."""
-        v0, v1 = float(value(response[i:i + 1])[0]), float(value(response[i + 1:i + 2])[0])
-        f = v0 / (v0 - v1)
-        guess = log_w[i] + f * (log_w[i + 1] - log_w[i])
-        if at is None:
-            return complex(response[i] + f * (response[i + 1] - response[i]))
-        middle = at(np.array([math.exp(guess)]))
-        vm = float(value(middle)[0])
-        (x0, y0, l0), (x1, y1, l1) = (((log_w[i], v0, response[i]), (guess, vm, middle[0]))
-                                      if np.sign(vm) != np.sign(v0) else
-                                      ((guess, vm, middle[0]), (log_w[i + 1], v1, response[i + 1])))
-        g = y0 / (y0 - y1) if y0 != y1 else 0.0
-        return complex(l0 + g * (l1 - l0))
-
     def margin_db(value: complex) -> float | None:
         # a crossing further out than 10⁶ is the ω → 0 asymptote of an integrating loop
         # (the loop opened, not a margin): see metrics.loop_margins
@@ -138,6 +122,7 @@ def crossings(response: NDArray[np.complex128], w: NDArray[np.float64],
         return abs(180.0 - abs(math.degrees(math.atan2(value.imag, value.real))))
 
     im = response.imag
+    mag = np.log(np.abs(response))
     rough: list[tuple[float, int]] = []  # (gm dB, index), refined only if decisive
     for i in np.flatnonzero(np.sign(im[:-1]) != np.sign(im[1:])):
         f = im[i] / (im[i] - im[i + 1])
@@ -146,21 +131,46 @@ def crossings(response: NDArray[np.complex128], w: NDArray[np.float64],
             rough.append((gm, int(i)))
     ups = [gm for gm, _ in rough if gm > 0]
     downs = [gm for gm, _ in rough if gm < 0]
-    for gm, index in rough:
-        if (gm > 0 and gm <= min(ups) + 1.0) or (gm < 0 and gm >= max(downs) - 1.0):
-            refined = margin_db(refine(index, lambda v: v.imag))
-            if refined is not None:
-                upper, lower = ((min(upper, refined), lower) if refined > 0
-                                else (upper, max(lower, refined)))
-    mag = np.log(np.abs(response))
+    # the crossings to refine: (is a phase crossing, index); value(L) is Im L for a gain
+    # margin and ln|L| for a phase margin, zero at the crossing
+    pending = [(False, index) for gm, index in rough
+               if (gm > 0 and gm <= min(ups) + 1.0) or (gm < 0 and gm >= max(downs) - 1.0)]
     rough_pm: list[tuple[float, int]] = []
     for i in np.flatnonzero(np.sign(mag[:-1]) != np.sign(mag[1:])):
         f = mag[i] / (mag[i] - mag[i + 1])
         phase = np.angle(response[i]) + f * np.angle(response[i + 1] / response[i])
         rough_pm.append((abs(180.0 - abs(math.degrees(phase))), int(i)))
-    for value, index in rough_pm:
-        if value <= min(v for v, _ in rough_pm) + 2.0:
-            pm = min(pm, phase_margin(refine(index, lambda v: np.log(np.abs(v)))))
+    pending += [(True, index) for value, index in rough_pm
+                if value <= min(v for v, _ in rough_pm) + 2.0]
+    if not pending:
+        return upper, lower, pm
+    values = [mag if phase else im for phase, _ in pending]
+    indices = np.array([index for _, index in pending])
+    v0 = np.array([v[i] for v, i in zip(values, indices, strict=True)])
+    v1 = np.array([v[i + 1] for v, i in zip(values, indices, strict=True)])
+    fractions = v0 / (v0 - v1)
+    guesses = log_w[indices] + fractions * (log_w[indices + 1] - log_w[indices])
+    # every crossing sampled once more, all in one evaluation of L
+    middles = at(np.exp(guesses)) if at is not None else None
+    for k, (phase, n) in enumerate(pending):
+        if middles is None:
+            value = complex(response[n] + fractions[k] * (response[n + 1] - response[n]))
+        else:
+            middle = complex(middles[k])
+            vm = math.log(abs(middle)) if phase else middle.imag
+            # interpolate again inside the half that holds the sign change
+            (y0, l0), (y1, l1) = (((v0[k], response[n]), (vm, middle))
+                                  if np.sign(vm) != np.sign(v0[k]) else
+                                  ((vm, middle), (v1[k], response[n + 1])))
+            g = y0 / (y0 - y1) if y0 != y1 else 0.0
+            value = complex(l0 + g * (l1 - l0))
+        if phase:
+            pm = min(pm, phase_margin(value))
+        else:
+            refined = margin_db(value)
+            if refined is not None:
+                upper, lower = ((min(upper, refined), lower) if refined > 0
+                                else (upper, max(lower, refined)))
     return upper, lower, pm
 
 
@@ -339,9 +349,12 @@ def _modal_responses(modes: Modes, b: NDArray[np.float64], c: NDArray[np.float64
 
         t = (resolvent * residues).sum(axis=1) + dk
         margins.append(crossings(-t / (1.0 + t), DESIGN_SWEEP, loop_gain))
-    # y(t) = y_ss − Σ q_k e^{λ_k t}, q = (c_y·V)∘(V⁻¹·x_ss) (see modal.step_response)
+    # y(t) = y_ss − Σ q_k e^{λ_k t}, q = (c_y·V)∘(V⁻¹·x_ss) (see modal.step_response); the
+    # terms of a conjugate pair are conjugate, so one of each, doubled, gives the real sum
     y_ss = float(c[1] @ x_ss[:, 0]) + float(d[1, 0])
-    step = y_ss - (decays(problem.times, lam) * (cv[1] * wx[:, 0])).sum(axis=1).real
+    half = lam.imag >= 0.0
+    q = (cv[1] * wx[:, 0])[half] * np.where(lam.imag[half] > 0.0, 2.0, 1.0)
+    step = y_ss - (decays(problem.times, lam[half]) * q).sum(axis=1).real
     command = ((cv[1] * wb[:, 0]) / (1j * sweep[:, None] - lam)).sum(axis=1) + float(d[1, 0])
     return criterion, margins, np.asarray(step), np.asarray(command)
 

@@ -3,7 +3,8 @@
 Every block is a python-control ``StateSpace`` with named signals, and :func:`connect`
 joins them by name (what :func:`control.interconnect` does for linear blocks, in closed
 form: the design builds loops by the hundred, and python-control's general route, which
-linearizes the interconnected system numerically, costs 7 ms a loop against 0.3 ms).
+linearizes the interconnected system numerically, costs some forty times as much a loop;
+``benchmarks/closed_loop.py`` prints both).
 Signal names, for a plant input ``delta_a`` and a measured plant output ``phi``:
 
 ================  ==========================================================================
@@ -28,7 +29,6 @@ from dataclasses import dataclass
 
 import control as ct
 import numpy as np
-import scipy.linalg
 
 __all__ = ["Feedback", "Gains", "Interconnection", "build_loop", "connect",
            "drop_free_integrators", "first_order_lag", "loop_blocks", "pid_controller",
@@ -220,6 +220,17 @@ class Interconnection:
     name: str
 
 
+def _block_diagonal(matrices: Sequence[np.ndarray]) -> np.ndarray:
+    """The matrices on the diagonal of one (empty ones, 0×n or n×0, included)."""
+    rows, cols = sum(m.shape[0] for m in matrices), sum(m.shape[1] for m in matrices)
+    out = np.zeros((rows, cols))
+    i = j = 0
+    for m in matrices:
+        out[i:i + m.shape[0], j:j + m.shape[1]] = m
+        i, j = i + m.shape[0], j + m.shape[1]
+    return out
+
+
 def connect(loop: Interconnection) -> ct.StateSpace:
     """Join the loop's linear blocks by signal name, with its named external inputs and
     outputs.
@@ -254,8 +265,8 @@ def connect(loop: Interconnection) -> ct.StateSpace:
     missing = [label for label in outputs if label not in producer]
     if missing:
         raise ValueError(f"no block has the output(s) {missing}")
-    a, b, c, d = (scipy.linalg.block_diag(*[np.asarray(getattr(blk, m), dtype=float)
-                                            for blk in blocks]) for m in "ABCD")
+    a, b, c, d = (_block_diagonal([np.asarray(getattr(blk, m), dtype=float) for blk in blocks])
+                  for m in "ABCD")
     k = np.zeros((len(u_labels), len(y_labels)))
     e = np.zeros((len(u_labels), len(inputs)))
     column = {label: j for j, label in enumerate(inputs)}
