@@ -24,10 +24,10 @@ Method (deterministic, no random starts):
    10 rad/s, |kp| = 1/|G(jω_c)|, |ki| = |kp|·ω_c·{1/4, 1}, |kd| = |kp|·{1/2, 2}/ω_c, b = 1,
    every sign pattern), at most 250 iterations, stopping when the simplex spans less than
    0.1 % of the start's gains and 1e-4 of the cost (ln J: 0.01 % of the criterion), and a
-   restart of half as many if that ends short of a requirement; if it still does, a
-   seeded differential evolution over signed log-gains, whose result is polished by a
-   second Nelder–Mead if it beats the local search (or if that found nothing stable
-   enough), and the better design is kept. A loop whose requirements no gains meet keeps
+   restart of half as many if that ends stable enough but short of a requirement; if it
+   still does, a seeded differential evolution over signed log-gains, whose result is
+   polished by a second Nelder–Mead if it beats the local search (or if that found nothing
+   stable enough), and the better design is kept. A loop whose requirements no gains meet keeps
    its best compromise, margins first (for a stable design that misses a margin, a last
    polish with the other requirements weighted a hundred times less is kept if it misses
    the margins by less), and its evaluation says which requirement it misses. States
@@ -39,7 +39,8 @@ Method (deterministic, no random starts):
 The closed loop is affine in one loop's gains kp, ki, kd and kp·b (the plant, sensors and
 actuators are strictly proper), so each loop's interconnection is built a few times and
 every optimizer step is pure numpy on the assembled matrices: one eigen-decomposition of
-the closed loop and one of each opened loop.
+the closed loop gives every response and margin the cost weighs
+(:mod:`analysis.closed_loop.criterion`).
 """
 
 from __future__ import annotations
@@ -293,8 +294,10 @@ def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
     simplex = np.vstack([z0] + [z0 + 0.5 * e for e in np.eye(len(names))])
     result = _nelder_mead(cost, z0, MAX_ITERATIONS, simplex)
     best, best_cost = result.x * scale, float(result.fun)
-    if not feasible(best, problem):
-        # a restart from where the search stopped (a fresh simplex) often finishes the job
+    stable = measures(best, problem) is not None
+    if stable and not feasible(best, problem):
+        # a restart from where the search stopped (a fresh simplex) often finishes the job;
+        # where the search found nothing stable enough, only the global stage can
         restart = _nelder_mead(cost, result.x, MAX_ITERATIONS // 2)
         if restart.fun < best_cost:
             best, best_cost = restart.x * scale, float(restart.fun)
