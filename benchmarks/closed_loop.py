@@ -3,7 +3,8 @@
 Prints, measured in one run:
 - the wall time of designing and evaluating all loops (PID, yaw damper, LQR: poles,
   margins, step metrics, bandwidth, peaks, steady-state errors) with one worker process per
-  available core (at most two here) and with one process, and the CPU time of the latter;
+  available core (at most two here; median, least and most of five runs) and with one
+  process, and the CPU time of the latter;
 - the slowest loops of the one-process run;
 - the cost of one optimizer evaluation as the design does it (the closed loop's matrices
   affine in the gains, one eigen-decomposition giving the criterion, the margins at every
@@ -47,6 +48,8 @@ from analysis.closed_loop.metrics import loop_margins
 from analysis.closed_loop.modal import time_weighted_ise
 from analysis.linear.statespace import lateral_model, longitudinal_model
 
+RUNS = 5  # of the parallel design: the machine's load moves single wall times
+
 
 def _interconnect(loop: Interconnection) -> ct.StateSpace:
     """The loop built by python-control's own route."""
@@ -82,13 +85,16 @@ def main() -> None:
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     workers = min(2, cores or 1)
 
-    start = time.perf_counter()
-    design_loops(models, workers=workers)
-    t_parallel = time.perf_counter() - start
+    parallel = []
+    for _ in range(RUNS):
+        start = time.perf_counter()
+        design_loops(models, workers=workers)
+        parallel.append(time.perf_counter() - start)
     start, cpu = time.perf_counter(), time.process_time()
     loops = design_loops(models, workers=1)
     t_serial, t_cpu = time.perf_counter() - start, time.process_time() - cpu
-    print(f"design + evaluate all {len(loops)} loops: {t_parallel:.2f} s with {workers} worker "
+    print(f"design + evaluate all {len(loops)} loops: median {statistics.median(parallel):.2f} s "
+          f"of {RUNS} (from {min(parallel):.2f} to {max(parallel):.2f} s) with {workers} worker "
           f"processes ({cores} cores available); {t_serial:.2f} s in one process "
           f"(CPU {t_cpu:.2f} s)")
     slowest = sorted(loops, key=lambda loop: -loop.seconds)[:4]

@@ -22,6 +22,7 @@ from typing import Any
 
 import control as ct
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from analysis.closed_loop.channels import ACTUATOR_LAGS, CHANNELS, Channel, get_channel
 from analysis.closed_loop.design import DUTCH_ROLL_DAMPING, DesignError, design_channel
@@ -196,7 +197,10 @@ def _design_group(models: Mapping[str, ct.StateSpace], names: Sequence[str]
     """Design, build and evaluate the loops of one group (in a worker process)."""
     cache: dict[Any, Any] = {}
     loops = []
-    with warnings.catch_warnings():
+    # one BLAS thread: every matrix here is small, and OpenBLAS threads left spinning after
+    # a threaded product take the core of the other worker process (measured: all loops on
+    # two cores 1.8 s median against 2.2 s with the default threads)
+    with warnings.catch_warnings(), threadpool_limits(limits=1, user_api="blas"):
         warnings.simplefilter("ignore", UserWarning)  # python-control's unused-signal notes
         for name in names:
             start = time.perf_counter()
