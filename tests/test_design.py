@@ -14,7 +14,13 @@ from reference_data import reference
 
 from analysis.closed_loop.channels import ACTUATOR_LAGS, CHANNELS, get_channel
 from analysis.closed_loop.criterion import break_signals, sweep_margins
-from analysis.closed_loop.design import DUTCH_ROLL_DAMPING, _loop_models, design_channel
+from analysis.closed_loop.design import (
+    DUTCH_ROLL_DAMPING,
+    _loop_models,
+    design_channel,
+    design_problem,
+    gain_names,
+)
 from analysis.closed_loop.evaluation import (
     LOOP_NAMES,
     design_loops,
@@ -302,9 +308,48 @@ def test_set_point_weight_shapes_only_the_command_response():
     assert overshoot[0] < overshoot[1]
 
 
+@pytest.mark.parametrize(("name", "index"), [
+    ("theta_elevator", 0), ("theta_thrust", 0), ("pitch_hold", 1), ("roll_hold", 1),
+    ("heading_hold", 2), ("phi_rudder_inner_yaw_rate", 1), ("psi_rudder", 0)])
+def test_what_the_optimizer_weighs_is_the_same_by_the_general_route(name, index, monkeypatch):
+    # Two routes to one candidate's figures (criterion, margins at every break point,
+    # overshoot, bandwidth floor) at the designed gains: the residues of one
+    # eigen-decomposition, as the design computes them, and modal's general functions with
+    # the decomposition declared untrusted (characteristic polynomials, the matrix
+    # exponential, Lyapunov equations). Measured: criterion within 5e-12 relative, margins
+    # within 1.1e-10 dB or degree; the tolerances are a hundred times that.
+    from dataclasses import replace
+
+    from analysis.closed_loop import criterion
+
+    channel, loop = get_channel(name), fc1_loops()[name]
+    plant = select_states(fc1_models()[channel.model], channel.states)
+    f = channel.feedbacks[index]
+    names = gain_names(f, plant)
+    problem = design_problem(plant, channel, index,
+                             {x.name: loop.design[x.name] for x in channel.feedbacks[:index]},
+                             names)
+    gain = loop.design[f.name]
+    values = {"kp": gain.kp, "ki": gain.ki, "kd": gain.kd, "kb": gain.kp * gain.b}
+    g = np.array([values[n] for n in names])
+    fast = criterion.measures(g, problem)
+    monkeypatch.setattr(criterion, "decompose",
+                        lambda a: replace(decompose(a), reliable=False))
+    general = criterion.measures(g, problem)
+    assert fast is not None and general is not None
+    assert fast.criterion == pytest.approx(general.criterion, rel=1e-9)
+    assert len(fast.margins) == len(general.margins) == len(channel.feedbacks[:index + 1])
+    for mine, other in zip(fast.margins, general.margins, strict=True):
+        for x, y in zip(mine, other, strict=True):
+            assert x == y if math.isinf(y) else x == pytest.approx(y, abs=1e-8)
+    assert fast.overshoot == pytest.approx(general.overshoot, abs=1e-9)
+    assert fast.floor == pytest.approx(general.floor, abs=1e-10)
+    assert fast.abscissa == general.abscissa
+
+
 def test_affine_model_equals_rebuilt_interconnection():
-    # The optimizer assembles matrices affinely in the gains; rebuilding with
-    # control.interconnect at random gains (seeded) must give the same closed loop.
+    # The optimizer assembles matrices affinely in the gains; rebuilding the
+    # interconnection at random gains (seeded) must give the same closed loop.
     rng = np.random.default_rng(6)
     channel = get_channel("roll_hold")
     plant = select_states(fc1_models()["lateral"], channel.states)

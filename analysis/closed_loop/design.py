@@ -27,10 +27,10 @@ Method (deterministic, no random starts):
    restart of half as many if that ends stable enough but short of a requirement; if it
    still does, a seeded differential evolution over signed log-gains, whose result is
    polished by a second Nelder–Mead if it beats the local search (or if that found nothing
-   stable enough), and the better design is kept. A loop whose requirements no gains meet keeps
-   its best compromise, margins first (for a stable design that misses a margin, a last
-   polish with the other requirements weighted a hundred times less is kept if it misses
-   the margins by less), and its evaluation says which requirement it misses. States
+   stable enough), and the better design is kept. A loop whose requirements no gains meet
+   keeps its best compromise, margins first (for a stable design that misses a margin, a
+   last polish with the other requirements weighted a hundred times less is kept if it
+   misses the margins by less), and its evaluation says which requirement it misses. States
    that no loop feeds back (ψ while only the inner loops exist) are left out of that
    loop's design model.
 3. A washout yaw damper's gain is the smallest that puts the Dutch-roll pair at damping
@@ -294,8 +294,7 @@ def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
     simplex = np.vstack([z0] + [z0 + 0.5 * e for e in np.eye(len(names))])
     result = _nelder_mead(cost, z0, MAX_ITERATIONS, simplex)
     best, best_cost = result.x * scale, float(result.fun)
-    stable = measures(best, problem) is not None
-    if stable and not feasible(best, problem):
+    if measures(best, problem) is not None and not feasible(best, problem):
         # a restart from where the search stopped (a fresh simplex) often finishes the job;
         # where the search found nothing stable enough, only the global stage can
         restart = _nelder_mead(cost, result.x, MAX_ITERATIONS // 2)
