@@ -199,7 +199,7 @@ def _design_group(models: Mapping[str, ct.StateSpace], names: Sequence[str]
     loops = []
     # one BLAS thread: every matrix here is small, and OpenBLAS threads left spinning after
     # a threaded product take the core of the other worker process (measured: all loops on
-    # two cores 1.8 s median against 2.2 s with the default threads)
+    # two cores 1.7 s, median of 12 runs, against 2.2 s with the default threads)
     with warnings.catch_warnings(), threadpool_limits(limits=1, user_api="blas"):
         warnings.simplefilter("ignore", UserWarning)  # python-control's unused-signal notes
         for name in names:
