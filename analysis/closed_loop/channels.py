@@ -149,9 +149,11 @@ CHANNELS: tuple[Channel, ...] = (
     Channel("phi_rudder_inner_yaw_rate", "bank angle φ by rudder through an inner yaw-rate "
             "loop", "lateral", LATERAL_STATES, (YAW_RATE, ROLL_BY_YAW_RATE), "phi", "delta_r",
             horizon=60.0, alternative_to="phi_rudder"),
+    # 120 s like heading_hold: its slowest mode (τ 19.6 s at FC1) leaves 7 % of the
+    # disturbance peak at 60 s and 0.3 % at 120 s
     Channel("psi_rudder", "heading ψ by rudder", "lateral", LATERAL_HEADING_STATES,
             (Feedback("heading_rudder", "psi", "delta_r", -1.0, role="heading"),), "psi",
-            "delta_r", horizon=60.0),
+            "delta_r", horizon=120.0),
     Channel("pitch_hold", "pitch-attitude hold (elevator) with autothrottle engaged",
             "longitudinal", LONGITUDINAL_STATES, (PITCH, SPEED), "theta", "delta_e",
             horizon=60.0, family="architecture"),
