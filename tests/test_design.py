@@ -344,7 +344,10 @@ def test_what_the_optimizer_weighs_is_the_same_by_the_general_route(name, index,
             assert x == y if math.isinf(y) else x == pytest.approx(y, abs=1e-8)
     assert fast.overshoot == pytest.approx(general.overshoot, abs=1e-9)
     assert fast.floor == pytest.approx(general.floor, abs=1e-10)
-    assert fast.abscissa == general.abscissa
+    # the abscissa both routes share, against the poles of the designed loop as built
+    # (connect over the blocks, not the design's affine matrices)
+    built = float(np.max(np.linalg.eigvals(loop.closed.A).real))
+    assert fast.abscissa == general.abscissa == pytest.approx(built, rel=1e-9, abs=1e-12)
 
 
 def test_affine_model_equals_rebuilt_interconnection():

@@ -24,9 +24,11 @@ from numpy.typing import NDArray
 from analysis.closed_loop.loops import Feedback
 from analysis.closed_loop.modal import (
     Modes,
-    decays,
     decompose,
     frequency_response,
+    modal_ise,
+    modal_response,
+    modal_step,
     step_response,
     time_weighted_ise,
     transfer,
@@ -330,12 +332,9 @@ def _modal_responses(modes: Modes, b: NDArray[np.float64], c: NDArray[np.float64
     wb = modes.inverse @ b  # V⁻¹·b of every input
     criterion = math.inf
     if residual <= 1e-6:
-        # e(t) = Σ r_k e^{λ_k t}, r = −(c_err·V)∘(V⁻¹·x_ss): Σ_jk r_j r̄_k · 2/(−(λ_j + λ̄_k))³
-        kernel = 2.0 / (-(lam[:, None] + lam.conj()[None, :])) ** 3
+        # the error after each step: e(t) = Σ r_k e^{λ_k t}, r = −(c_err·V)∘(V⁻¹·x_ss)
         r = -(cv[0][:, None] * wx)
-        criterion = float((np.outer(r[:, 0], r[:, 0].conj()) * kernel).sum().real
-                          + problem.ratio**2
-                          * (np.outer(r[:, 1], r[:, 1].conj()) * kernel).sum().real)
+        criterion = modal_ise(r[:, 0], lam) + problem.ratio**2 * modal_ise(r[:, 1], lam)
     resolvent = 1.0 / (1j * DESIGN_SWEEP[:, None] - lam)
     margins = []
     for k in range(2, 2 + problem.breaks):
@@ -344,18 +343,15 @@ def _modal_responses(modes: Modes, b: NDArray[np.float64], c: NDArray[np.float64
 
         def loop_gain(w: NDArray[np.float64], h: NDArray[np.complex128] = residues,
                       dk: float = dk) -> NDArray[np.complex128]:
-            t = (h / (1j * np.asarray(w, dtype=float)[:, None] - lam)).sum(axis=1) + dk
+            t = modal_response(h, lam, dk, w)
             return np.asarray(-t / (1.0 + t))
 
+        # the grid's responses by one product with the resolvent, computed once
         t = (resolvent * residues).sum(axis=1) + dk
         margins.append(crossings(-t / (1.0 + t), DESIGN_SWEEP, loop_gain))
-    # y(t) = y_ss − Σ q_k e^{λ_k t}, q = (c_y·V)∘(V⁻¹·x_ss) (see modal.step_response); the
-    # terms of a conjugate pair are conjugate, so one of each, doubled, gives the real sum
     y_ss = float(c[1] @ x_ss[:, 0]) + float(d[1, 0])
-    half = lam.imag >= 0.0
-    q = (cv[1] * wx[:, 0])[half] * np.where(lam.imag[half] > 0.0, 2.0, 1.0)
-    step = y_ss - (decays(problem.times, lam[half]) * q).sum(axis=1).real
-    command = ((cv[1] * wb[:, 0]) / (1j * sweep[:, None] - lam)).sum(axis=1) + float(d[1, 0])
+    step = modal_step(y_ss, cv[1] * wx[:, 0], lam, problem.times)
+    command = modal_response(cv[1] * wb[:, 0], lam, float(d[1, 0]), sweep)
     return criterion, margins, np.asarray(step), np.asarray(command)
 
 

@@ -23,8 +23,8 @@ import scipy.linalg
 import scipy.signal
 from numpy.typing import NDArray
 
-__all__ = ["CONDITION_LIMIT", "Modes", "decays", "decompose", "frequency_response", "step_response",
-           "time_weighted_ise", "transfer"]
+__all__ = ["CONDITION_LIMIT", "Modes", "decompose", "frequency_response", "modal_ise",
+           "modal_response", "modal_step", "step_response", "time_weighted_ise", "transfer"]
 
 #: Largest condition number of V for which the modal sums are trusted.
 CONDITION_LIMIT = 1e8
@@ -79,6 +79,34 @@ def _residues(modes: Modes, b: FloatArray, c: FloatArray) -> ComplexArray:
         modes.inverse @ np.asarray(b, dtype=float).ravel())
 
 
+def modal_response(residues: ComplexArray, eigenvalues: ComplexArray, d: float,
+                   w: FloatArray) -> ComplexArray:
+    """G(jω) = Σ_k r_k/(jω − λ_k) + d from the residues r_k, on the frequencies ``w``."""
+    w = np.asarray(w, dtype=float)
+    return np.asarray((residues / (1j * w[:, None] - eigenvalues)).sum(axis=1) + d)
+
+
+def modal_step(y_ss: float, q: ComplexArray, eigenvalues: ComplexArray,
+               t: FloatArray) -> FloatArray:
+    """y(t) = y_ss − Σ_k q_k e^{λ_k t} of a real system, at the times ``t``.
+
+    The terms of a conjugate pair are conjugate, so one of each, doubled, gives the real
+    sum. An elementwise sum, not a matrix product: OpenBLAS threads a product of this
+    size, which on busy cores costs a thousand times the arithmetic.
+    """
+    half = eigenvalues.imag >= 0.0
+    weighted = q[half] * np.where(eigenvalues.imag[half] > 0.0, 2.0, 1.0)
+    return np.asarray(y_ss - (_decays(np.asarray(t, dtype=float), eigenvalues[half])
+                              * weighted).sum(axis=1).real)
+
+
+def modal_ise(r: ComplexArray, eigenvalues: ComplexArray, power: int = 2) -> float:
+    """∫₀^∞ tⁿ·e(t)² dt of e(t) = Σ_k r_k e^{λ_k t}: Σ_jk r_j r̄_k · n!/(−(λ_j + λ̄_k))ⁿ⁺¹."""
+    s = eigenvalues[:, None] + eigenvalues.conj()[None, :]
+    total = (np.outer(r, r.conj()) * math.factorial(power) / (-s) ** (power + 1)).sum()
+    return float(total.real)
+
+
 def transfer(modes: Modes, b: FloatArray, c: FloatArray, d: float
              ) -> Callable[[FloatArray], ComplexArray]:
     """G(jω) as a function of ω (rad/s), with the residues computed once.
@@ -92,13 +120,7 @@ def transfer(modes: Modes, b: FloatArray, c: FloatArray, d: float
     if not modes.reliable:
         return lambda w: frequency_response(modes, b, c, d, w)
     residues = _residues(modes, b, c)
-    eigenvalues = modes.eigenvalues
-
-    def response(w: FloatArray) -> ComplexArray:
-        w = np.asarray(w, dtype=float)
-        return np.asarray((residues / (1j * w[:, None] - eigenvalues)).sum(axis=1) + d)
-
-    return response
+    return lambda w: modal_response(residues, modes.eigenvalues, d, w)
 
 
 def frequency_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
@@ -114,8 +136,7 @@ def frequency_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
     """
     w = np.asarray(w, dtype=float)
     if modes.reliable:
-        residues = _residues(modes, b, c)
-        return np.asarray((residues / (1j * w[:, None] - modes.eigenvalues)).sum(axis=1) + d)
+        return modal_response(_residues(modes, b, c), modes.eigenvalues, d, w)
     # polynomial form: the characteristic polynomials of A and A − b·c (eigenvalues, which
     # stay accurate where eigenvectors do not, e.g. two identical actuator lags)
     n = modes.a.shape[0]
@@ -124,7 +145,7 @@ def frequency_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
     return np.asarray(np.polyval(num[0], 1j * w) / np.polyval(den, 1j * w))
 
 
-def decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
+def _decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
     """exp(λ_k·t_i), with the modes decayed below e^-200 (1e-87) set to exactly zero:
     products of such factors with small residues are subnormal numbers, which slow every
     operation on them a hundredfold, and they are below any double's resolution of y."""
@@ -153,10 +174,7 @@ def step_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
     c = np.asarray(c, dtype=float).ravel()
     y_ss = float(c @ x_ss) + d
     if modes.reliable:
-        q = (c @ modes.vectors) * (modes.inverse @ x_ss)
-        # an elementwise sum, not a matrix product: OpenBLAS threads a product of this
-        # size, which on busy cores costs a thousand times the arithmetic
-        return np.asarray(y_ss - (decays(t, modes.eigenvalues) * q).sum(axis=1).real)
+        return modal_step(y_ss, _residues(modes, x_ss, c), modes.eigenvalues, t)
     return np.array([y_ss - float(c @ scipy.linalg.expm(a * x) @ x_ss) for x in t])
 
 
@@ -181,10 +199,7 @@ def time_weighted_ise(a: FloatArray, b: FloatArray, c: FloatArray, d: FloatArray
     c_row = np.asarray(c, dtype=float).reshape(1, -1)
     modes = decompose(a) if modes is None else modes
     if modes.reliable:
-        r = -(c_row[0] @ modes.vectors) * (modes.inverse @ x_ss)
-        s = modes.eigenvalues[:, None] + modes.eigenvalues.conj()[None, :]
-        total = (np.outer(r, r.conj()) * math.factorial(power) / (-s) ** (power + 1)).sum()
-        return float(total.real)
+        return modal_ise(-_residues(modes, x_ss, c_row[0]), modes.eigenvalues, power)
     p = c_row.T @ c_row
     for _ in range(power + 1):
         p = scipy.linalg.solve_continuous_lyapunov(a.T, -p)
