@@ -10,6 +10,7 @@ import mpmath
 import numpy as np
 import pytest
 
+from smallpert.analysis.errors import SmallpertError
 from smallpert.analysis.linear.factored import Factor, FactoredTransferFunction, factors_from_roots
 from smallpert.analysis.linear.transfer import check_channel, factor_channel, transmission_zeros
 
@@ -204,3 +205,108 @@ def test_exact_response_agrees_with_50_digit_solves_where_double_precision_fails
         value = exact_response(K, b, c, d)
         for got, want in ((value.real, reference.real), (value.imag, reference.imag)):
             assert abs(got - want) <= np.spacing(abs(want)), (got, want)
+
+
+def _pencil_zeros(M, A, b, c, d):
+    """Second route for the zeros: scipy's QZ on the scaled Rosenbrock pencil (Emami-Naeini &
+    Van Dooren 1982), keeping the n - r finite eigenvalues of smallest magnitude."""
+    from scipy.linalg import eig, matrix_balance
+
+    from smallpert.analysis.linear.transfer import relative_degree
+
+    n = A.shape[0]
+    r, _ = relative_degree(M, A, b, c, d)
+    if r is None:
+        return np.zeros(0, dtype=complex)
+    b_norm, c_norm = np.linalg.norm(b), np.linalg.norm(c)
+    b, c, d = b / b_norm, c / c_norm, float(d) / (b_norm * c_norm)
+    _, (s, _) = matrix_balance(np.linalg.solve(M, A), permute=False, separate=True)
+    A, M = A * s[np.newaxis, :] / s[:, np.newaxis], M * s[np.newaxis, :] / s[:, np.newaxis]
+    b, c = b / s, c * s
+    pencil_a = np.block([[A, b.reshape(n, 1)], [c.reshape(1, n), np.array([[d]])]])
+    pencil_b = np.zeros((n + 1, n + 1))
+    pencil_b[:n, :n] = M
+    alpha, beta = eig(pencil_a, pencil_b, right=False, homogeneous_eigvals=True)
+    keep = np.argsort(-np.abs(beta) / np.maximum(np.abs(alpha), np.finfo(float).tiny))[: n - r]
+    return alpha[keep] / beta[keep]
+
+
+def _built_in_channels():
+    from smallpert.analysis.aircraft.loader import builtin_names, load_aircraft
+    from smallpert.analysis.linear.statespace import lateral_model, longitudinal_model
+
+    for name in builtin_names():
+        for condition in load_aircraft(name).conditions.values():
+            for build in (longitudinal_model, lambda c: lateral_model(c, extended=True)):
+                try:
+                    model = build(condition)
+                except SmallpertError:  # a condition with one set only (CR-2144 gives both
+                    continue  # for most; M0.8 of the F-104A is lateral only)
+                for j in range(model.B.shape[1]):
+                    for k in range(model.C.shape[0]):
+                        yield (f"{name} {condition.name} {model.name} "
+                               f"{model.outputs[k]}/{model.inputs[j]}",
+                               model.M, model.A, model.B[:, j], model.C[k], float(model.D[k, j]))
+
+
+def _matched(a, b):
+    """Largest distance after nearest matching of two root sets, relative (floor 1)."""
+    assert a.size == b.size
+    remaining, worst = list(b), 0.0
+    for x in sorted(a, key=lambda z: -abs(z)):
+        distances = [abs(x - y) / max(1.0, abs(y)) for y in remaining]
+        worst = max(worst, min(distances))
+        remaining.pop(int(np.argmin(distances)))
+    return worst
+
+
+def test_zeros_and_poles_agree_with_scipy_qz_on_every_built_in_channel():
+    # Two routes: the zero dynamics (numpy, the command's path) and QZ on the Rosenbrock
+    # pencil (scipy); the eigenvalues of M^-1 A and the generalized eigenvalues of (A, M).
+    # 1e-9: the frequency-response check's own tolerance; both are backward stable, the
+    # differences are rounding amplified by the zeros' conditioning.
+    from scipy.linalg import eigvals
+
+    from smallpert.analysis.linear.transfer import implicit_poles
+
+    count = 0
+    for label, M, A, b, c, d in _built_in_channels():
+        assert _matched(implicit_poles(M, A), eigvals(A, M)) <= 1e-9, label
+        ours, theirs = transmission_zeros(M, A, b, c, d), _pencil_zeros(M, A, b, c, d)
+        assert ours.size == theirs.size, label
+        if ours.size:
+            assert _matched(ours, theirs) <= 1e-9, (label, ours, theirs)
+        count += 1
+    assert count > 300  # every channel of every condition of the three aircraft
+
+
+def test_the_pole_check_fails_a_wrong_or_missing_pole():
+    from smallpert.analysis.linear.transfer import implicit_poles, pencil_root_error
+
+    M, A, _ = fc1.longitudinal()
+    poles = implicit_poles(M, A)
+    assert pencil_root_error(M, A, poles) < 1e-13
+    wrong = poles.copy()
+    wrong[np.argmin(np.abs(poles))] *= 1 + 1e-6  # the phugoid, the smallest, by 1e-6
+    assert pencil_root_error(M, A, wrong) > 1e-9
+    doubled = poles.copy()
+    doubled[0] = poles[1]  # a root twice, another lost: each still a root of det(sM - A)
+    assert pencil_root_error(M, A, doubled) > 1e-9
+    assert pencil_root_error(M, A, poles[:-1]) == math.inf
+
+
+def test_balancing_scale_is_exact_and_balances():
+    from smallpert.analysis.linear.transfer import balancing_scale
+
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        skew = 2.0 ** rng.integers(-20, 20, size=5)
+        A = rng.standard_normal((5, 5)) * skew[np.newaxis, :] / skew[:, np.newaxis]
+        s = balancing_scale(A)
+        assert np.all(np.log2(s) == np.round(np.log2(s)))  # powers of two: no rounding
+        balanced = A * s[np.newaxis, :] / s[:, np.newaxis]
+        off = balanced - np.diag(np.diag(balanced))
+        ratio = np.sum(np.abs(off), axis=0) / np.sum(np.abs(off), axis=1)
+        assert np.all((ratio > 0.2) & (ratio < 5.0))
+        np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(balanced)),
+                                   np.sort_complex(np.linalg.eigvals(A)), rtol=1e-8, atol=1e-8)

@@ -20,7 +20,6 @@ got -1.0
 
 from __future__ import annotations
 
-import difflib
 import math
 import tomllib
 from dataclasses import dataclass, field
@@ -163,6 +162,8 @@ def _check_keys(table: dict[str, Any], allowed: tuple[str, ...], where: str) -> 
         if key in allowed:
             continue
         folded = {name.lower(): name for name in allowed}
+        import difflib  # only for a mistake: not on the path of every run
+
         guess = [folded[key.lower()]] if key.lower() in folded else difflib.get_close_matches(
             key, allowed, n=1, cutoff=0.6)
         hint = (f"; did you mean '{guess[0]}'?" if guess

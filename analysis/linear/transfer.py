@@ -1,14 +1,15 @@
 """Factored transfer functions of an implicit linear model, computed soundly, and checked.
 
-For a channel of M·ẋ = A·x + B·u, y = C·x + D·u, poles are the generalized eigenvalues of
-the pair (A, M); zeros are the finite transmission zeros, the generalized eigenvalues of the
-Rosenbrock system matrix [[A, B], [C, D]] − s·[[M, 0], [0, 0]] (Emami-Naeini & Van Dooren,
-Automatica 18, 1982); the gain is the first non-zero Markov parameter. Neither poles nor
-zeros come from the roots of ``ss2tf`` polynomial coefficients, whose near-zero leading
-terms produce spurious large zeros. The result is a
-:class:`~smallpert.analysis.linear.factored.FactoredTransferFunction`, checked against the state
-space by
-:func:`check_channel`.
+For a channel of M·ẋ = A·x + B·u, y = C·x + D·u, poles are the roots of det(sM − A), the
+eigenvalues of M⁻¹A; zeros are the finite transmission zeros, the eigenvalues of the zero
+dynamics (the finite generalized eigenvalues of the Rosenbrock system matrix
+[[A, B], [C, D]] − s·[[M, 0], [0, 0]], Emami-Naeini & Van Dooren, Automatica 18, 1982,
+found without the pencil: :func:`transmission_zeros`); the gain is the first non-zero
+Markov parameter. Neither poles nor zeros come from the roots of ``ss2tf`` polynomial
+coefficients, whose near-zero leading terms produce spurious large zeros. numpy only: the
+path of ``smallpert analyze`` does not import scipy. The result is a
+:class:`~smallpert.analysis.linear.factored.FactoredTransferFunction`, checked against the
+pencil and the state space by :func:`check_channel`.
 """
 
 from __future__ import annotations
@@ -26,8 +27,9 @@ from smallpert.analysis.linear.factored import FactoredTransferFunction, factors
 if TYPE_CHECKING:
     from smallpert.analysis.linear.statespace import LinearModel
 
-__all__ = ["Check", "check_channel", "check_frequencies", "check_transfer_function",
-           "factor_channel", "implicit_poles", "markov_parameters", "prune_idle_integrators",
+__all__ = ["Check", "balancing_scale", "check_channel", "check_frequencies",
+           "check_transfer_function", "factor_channel", "implicit_poles", "markov_parameters",
+           "pencil_root_error", "prune_idle_integrators",
            "relative_degree", "state_space_response", "to_control", "transfer_function",
            "transmission_zeros"]
 
@@ -41,7 +43,11 @@ MARKOV_TOLERANCE = 1e-10
 
 
 def implicit_poles(M: FloatArray, A: FloatArray) -> ComplexArray:
-    """Return the poles of M·ẋ = A·x: the generalized eigenvalues of the pair (A, M).
+    """Return the poles of M·ẋ = A·x: the eigenvalues of M⁻¹A (the roots of det(sM − A)).
+
+    The mass matrix of a small-perturbation model is well conditioned (the identity plus
+    the Ẇ-derivative terms), so M⁻¹A loses nothing; LAPACK's ``geev`` balances it first.
+    :func:`check_channel` checks each pole against the pencil itself.
 
     Parameters
     ----------
@@ -53,9 +59,48 @@ def implicit_poles(M: FloatArray, A: FloatArray) -> ComplexArray:
     >>> implicit_poles(np.diag([1.0, 2.0]), np.diag([-1.0, -4.0])).real
     array([-1., -2.])
     """
-    from scipy.linalg import eigvals
+    return np.asarray(np.linalg.eigvals(np.linalg.solve(M, A)), dtype=complex)
 
-    return np.asarray(eigvals(A, M), dtype=complex)
+
+def balancing_scale(matrix: FloatArray) -> FloatArray:
+    """Return the diagonal D (powers of two) that balances ``matrix`` as D⁻¹·matrix·D.
+
+    The iteration of Parlett and Reinsch (Numer. Math. 13, 1969), as LAPACK's ``gebal``
+    without permutations: each state is scaled by a power of two until the norms of its
+    row and column, off the diagonal, are within a factor of two. Exact in floating point.
+
+    Parameters
+    ----------
+    matrix : (n, n) ndarray
+        The matrix to balance.
+
+    Examples
+    --------
+    >>> balancing_scale(np.array([[1.0, 1024.0], [1.0 / 1024.0, 1.0]])).tolist()
+    [1024.0, 1.0]
+    """
+    a = np.array(matrix, dtype=float)
+    n = a.shape[0]
+    scale = np.ones(n)
+    converged = False
+    while not converged:
+        converged = True
+        for i in range(n):
+            column = float(np.sum(np.abs(a[:, i]))) - abs(a[i, i])
+            row = float(np.sum(np.abs(a[i, :]))) - abs(a[i, i])
+            if column == 0.0 or row == 0.0:
+                continue
+            factor, total = 1.0, column + row
+            while column < row / 2.0:
+                column, row, factor = column * 2.0, row / 2.0, factor * 2.0
+            while column >= row * 2.0:
+                column, row, factor = column / 2.0, row * 2.0, factor / 2.0
+            if column + row < 0.95 * total:
+                converged = False
+                scale[i] *= factor
+                a[:, i] *= factor
+                a[i, :] /= factor
+    return scale
 
 
 def markov_parameters(
@@ -128,9 +173,14 @@ def transmission_zeros(
 ) -> ComplexArray:
     """Return the finite transmission zeros of a SISO channel of M·ẋ = A·x + b·u, y = c·x + d·u.
 
-    The zeros are the finite generalized eigenvalues of the Rosenbrock pencil
-    ([[A, b], [c, d]], [[M, 0], [0, 0]]); the n − r of smallest magnitude are kept, r being
-    the relative degree, so the infinite eigenvalues never leak in as huge "zeros".
+    The zeros are the eigenvalues of the zero dynamics: the motion that keeps y ≡ 0. With
+    Ã = M⁻¹A, b̃ = M⁻¹b and relative degree r (first non-zero Markov parameter
+    h_r = c·Ã^(r−1)·b̃), the input u = −c·Ã^r·x / h_r holds y^(r) = 0, and on the subspace
+    where y, ẏ, …, y^(r−1) vanish (the null space of c, c·Ã, …, c·Ã^(r−1)) the closed loop
+    Ã − b̃·c·Ã^r / h_r moves with exactly the n − r zeros (Isidori, *Nonlinear Control
+    Systems*, 3rd ed., 1995, §4.3; for d ≠ 0, r = 0 and the loop is Ã − b̃·c / d). These are
+    the finite generalized eigenvalues of the Rosenbrock pencil, found without it, so no
+    infinite eigenvalue can leak in as a huge "zero"; the tests compare the two.
 
     Parameters
     ----------
@@ -149,30 +199,35 @@ def transmission_zeros(
     >>> transmission_zeros(np.eye(2), A, b, np.array([1., 1.]), 0.0).real
     array([-1.])
     """
-    from scipy.linalg import eig, matrix_balance
-
     n = A.shape[0]
     r, _ = relative_degree(M, A, b, c, d)
     if r is None:
         return np.zeros(0, dtype=complex)
     # Zeros are invariant under input/output scaling and state similarity; scaling b and c
     # to unit norm and balancing the states (exact powers of two) keeps a thrust channel
-    # (b ~ 1e-4) beside U0 ~ 300 ft/s from losing digits in the QZ iteration.
+    # (b ~ 1e-4) beside U0 ~ 300 ft/s from losing digits.
     b_norm, c_norm = np.linalg.norm(b), np.linalg.norm(c)
-    b, c, d_unit = b / b_norm, c / c_norm, float(d) / (b_norm * c_norm)
-    _, (state_scale, _) = matrix_balance(np.linalg.solve(M, A), permute=False, separate=True)
-    A = A * state_scale[np.newaxis, :] / state_scale[:, np.newaxis]
-    M = M * state_scale[np.newaxis, :] / state_scale[:, np.newaxis]
-    b, c = b / state_scale, c * state_scale
-    pencil_a = np.block([[A, b.reshape(n, 1)], [c.reshape(1, n), np.array([[float(d_unit)]])]])
-    pencil_b = np.zeros((n + 1, n + 1))
-    pencil_b[:n, :n] = M
-    alpha, beta = eig(pencil_a, pencil_b, right=False, homogeneous_eigvals=True)
-    # Order by |λ| = |α/β| without dividing by a zero β.
-    order = np.argsort(-np.abs(beta) / np.maximum(np.abs(alpha), np.finfo(float).tiny))
-    keep = order[: n - r]
-    zeros = alpha[keep] / beta[keep]
-    return _conjugate_clean(zeros)
+    a_tilde = np.linalg.solve(M, A)
+    b_tilde = np.linalg.solve(M, b) / b_norm
+    state_scale = balancing_scale(a_tilde)
+    a_tilde = a_tilde * state_scale[np.newaxis, :] / state_scale[:, np.newaxis]
+    b_tilde, c = b_tilde / state_scale, c / c_norm * state_scale
+    if r == 0:
+        closed = a_tilde - np.outer(b_tilde, c) / (float(d) / (b_norm * c_norm))
+        return _conjugate_clean(np.linalg.eigvals(closed))
+    rows = [c]
+    for _ in range(r):
+        rows.append(rows[-1] @ a_tilde)
+    h_r = float(rows[r - 1] @ b_tilde)
+    closed = a_tilde - np.outer(b_tilde, rows[r]) / h_r
+    if r == n:
+        return np.zeros(0, dtype=complex)
+    # Orthonormal basis of the null space of the r output-derivative rows (Householder QR
+    # of their transposes: their very different sizes do not matter to it).
+    derivative_rows = np.array([row / np.linalg.norm(row) for row in rows[:r]])
+    q, _ = np.linalg.qr(derivative_rows.T, mode="complete")
+    basis = q[:, r:]
+    return _conjugate_clean(np.linalg.eigvals(basis.T @ closed @ basis))
 
 
 def _conjugate_clean(roots: ComplexArray) -> ComplexArray:
@@ -217,7 +272,7 @@ def factor_channel(
     --------
     >>> A = np.array([[0., 1.], [-4., -2.]]); b = np.array([0., 1.])
     >>> g = factor_channel(np.eye(2), A, b, np.array([1., 0.]), 0.0)
-    >>> g.gain, float(g.poles[0].natural_frequency), float(g.poles[0].damping_ratio)
+    >>> g.gain, round(g.poles[0].natural_frequency, 12), round(g.poles[0].damping_ratio, 12)
     (1.0, 2.0, 0.5)
     """
     poles = implicit_poles(M, A)
@@ -244,6 +299,42 @@ def factor_channel(
         output_unit=output_unit,
         all_poles=tuple(complex(p) for p in poles),
     )
+
+
+def pencil_root_error(M: FloatArray, A: FloatArray, roots: ComplexArray) -> float:
+    """Return how far ``roots`` are from being the n roots of det(sM − A), relative.
+
+    Two measures, the larger returned (``inf`` when there are not n roots): the relative
+    backward error of each root p, σ_min(pM − A) / (|p|·‖M‖ + ‖A‖), zero exactly when
+    pM − A is singular (Higham & Higham, BIT 38, 1998), computed from the singular values of
+    the pencil, not by an eigen-solver; and the error of their sum against trace(M⁻¹A),
+    relative to Σ|p| (floor 1), which a lost or doubled root fails.
+
+    Parameters
+    ----------
+    M, A : (n, n) ndarray
+        Mass and state matrices of M·ẋ = A·x (M invertible).
+    roots : complex ndarray
+        The claimed poles.
+
+    Examples
+    --------
+    >>> A = np.array([[0., 1.], [-4., -2.]])
+    >>> float(pencil_root_error(np.eye(2), A, np.roots([1.0, 2.0, 4.0]))) < 1e-15
+    True
+    >>> float(pencil_root_error(np.eye(2), A, np.array([-1.0 + 1.7j, -1.0 - 1.7j]))) > 1e-3
+    True
+    """
+    roots = np.asarray(roots, dtype=complex)
+    if roots.size != A.shape[0]:
+        return math.inf
+    norm_m, norm_a = np.linalg.norm(M, 2), np.linalg.norm(A, 2)
+    pencils = roots[:, np.newaxis, np.newaxis] * M - A
+    smallest = np.linalg.svd(pencils, compute_uv=False)[:, -1]
+    backward = smallest / (np.abs(roots) * norm_m + norm_a)
+    trace = np.trace(np.linalg.solve(M, A))
+    trace_error = abs(complex(np.sum(roots)) - trace) / max(1.0, float(np.sum(np.abs(roots))))
+    return float(max(float(np.max(backward, initial=0.0)), trace_error))
 
 
 @dataclass(frozen=True)
@@ -274,7 +365,8 @@ def check_channel(
 ) -> tuple[Check, ...]:
     """Run the three consistency checks of a factored transfer function against its model.
 
-    1. poles (uncancelled plus cancelled) equal eig(M⁻¹A) (numpy, a second eigen-solver);
+    1. the poles (uncancelled plus cancelled) are the n roots of det(sM − A)
+       (:func:`pencil_root_error`: the pencil itself, by singular values, not an eigen-solver);
     2. the DC gain equals −c·A⁻¹·b + d where it is finite and A is invertible;
     3. G(jω) from the factors equals c·(jωM − A)⁻¹·b + d to ``frequency_tolerance`` relative.
 
@@ -300,14 +392,13 @@ def check_channel(
     ...                                       np.eye(2), A, b, c, 0.0))
     True
     """
-    eigenvalues = np.linalg.eigvals(np.linalg.solve(M, A))
     tf_poles = np.concatenate([tf.pole_roots(), np.array(tf.cancelled, dtype=complex)])
-    scale = max(1.0, float(np.max(np.abs(eigenvalues))))
-    pole_error = _matching_distance(tf_poles, eigenvalues) / scale
-    checks = [Check("poles = eig(M^-1 A)", pole_error <= 1e-9, pole_error, 1e-9,
-                    "largest distance between matched roots, relative to the largest |pole|")]
+    pole_error = pencil_root_error(M, A, tf_poles)
+    checks = [Check("poles are the roots of det(sM - A)", pole_error <= 1e-9, pole_error, 1e-9,
+                    "largest relative backward error sigma_min(pM - A) / (|p| ||M|| + ||A||) "
+                    "of a pole, and of their sum against trace(M^-1 A)")]
 
-    omega = check_frequencies(eigenvalues)
+    omega = check_frequencies(tf_poles)
     direct, precise = state_space_response(M, A, b, c, d, omega)
     factored_dc = tf.dc_gain()
     if not math.isfinite(factored_dc):
@@ -412,20 +503,6 @@ def check_frequencies(poles: ComplexArray, count: int = 41) -> FloatArray:
     low = float(np.min(magnitudes)) / 10 if magnitudes.size else 0.1
     high = float(np.max(magnitudes)) * 10 if magnitudes.size else 10.0
     return np.logspace(np.log10(low), np.log10(high), count)
-
-
-def _matching_distance(a: ComplexArray, b: ComplexArray) -> float:
-    """Largest distance after greedy nearest matching of two root sets (inf if sizes differ)."""
-    if a.size != b.size:
-        return math.inf
-    remaining = list(b)
-    worst = 0.0
-    for x in sorted(a, key=lambda z: -abs(z)):
-        distances = [abs(x - y) for y in remaining]
-        i = int(np.argmin(distances))
-        worst = max(worst, distances[i])
-        remaining.pop(i)
-    return worst
 
 
 def prune_idle_integrators(M: FloatArray, A: FloatArray, b: FloatArray, c: FloatArray

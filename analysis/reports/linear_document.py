@@ -321,7 +321,7 @@ def _transfer_section(analysis: Any, summary: dict[str, Any]) -> Section:
         "Factored as CR-2144 prints them: gain K (leading numerator coefficient over a "
         "monic denominator), real factors (s + 1/T) as 1/T, quadratics "
         "(s² + 2ζω·s + ω²) as ζ, ω (rad/s). Poles are eigenvalues, zeros transmission "
-        "zeros. Checks: poles = eig(M⁻¹A), DC gain = −C·A⁻¹·B + D where finite, "
+        "zeros. Checks: poles are the roots of det(sM − A), DC gain = −C·A⁻¹·B + D where finite, "
         "factored G(jω) = state-space G(jω) to 1e-9 relative (worst error shown). "
         + NOISE_STATEMENT))]
     subsections = []
