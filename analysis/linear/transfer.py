@@ -62,7 +62,7 @@ def implicit_poles(M: FloatArray, A: FloatArray) -> ComplexArray:
     return np.asarray(np.linalg.eigvals(np.linalg.solve(M, A)), dtype=complex)
 
 
-def balancing_scale(matrix: FloatArray) -> FloatArray:
+def balancing_scale(matrix: npt.ArrayLike) -> FloatArray:
     """Return the diagonal D (powers of two) that balances ``matrix`` as D⁻¹·matrix·D.
 
     The iteration of Parlett and Reinsch (Numer. Math. 13, 1969), as LAPACK's ``gebal``
