@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from smallpert.analysis.linear.exponential import matrix_exponential
 from smallpert.analysis.linear.modes import Mode, ModeSet
 from smallpert.analysis.linear.statespace import LinearModel
 
@@ -235,12 +236,10 @@ def mode_windows(modes: ModeSet) -> tuple[ModeWindow, ...]:
 
 def _discretize(a_tilde: FloatArray, b_tilde: FloatArray, dt: float
                 ) -> tuple[FloatArray, FloatArray]:
-    from scipy.linalg import expm
-
     n, m = b_tilde.shape
     augmented = np.zeros((n + m, n + m))
     augmented[:n, :n], augmented[:n, n:] = a_tilde, b_tilde
-    exponential = expm(augmented * dt)
+    exponential = matrix_exponential(augmented * dt)
     return exponential[:n, :n], exponential[:n, n:]
 
 
