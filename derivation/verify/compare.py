@@ -32,12 +32,12 @@ import numpy as np
 import sympy as sp
 
 from smallpert.derivation.verify.coordinates import (
+    PrimedRelations,
     complete_values,
     consistent_points,
     display,
     in_hand_coordinates,
     positive_speed,
-    primed_in_unprimed,
     priming_pairs,
     solved,
     swap_map,
@@ -49,6 +49,7 @@ from smallpert.derivation.verify.expected import (
     expected_from_emitted,
     expected_from_forms,
 )
+from smallpert.derivation.verify.factors import factor_names
 from smallpert.derivation.verify.hand_file import HandFile, HandSet, read_hand_file
 from smallpert.derivation.verify.hints import (
     NOT_CONDITIONS,
@@ -56,7 +57,6 @@ from smallpert.derivation.verify.hints import (
     condition_text,
     explain,
     names_of,
-    scale_factors,
 )
 from smallpert.derivation.verify.identity import expansion_terms, is_zero
 from smallpert.derivation.verify.items import Item
@@ -112,8 +112,7 @@ class _Evaluator:
     def __init__(self, names: set[str], values: Mapping[str, float] | None,
                  hand_values: Mapping[str, float], seed: int,
                  forms: Mapping[str, ExpectedForm] | None = None) -> None:
-        factor_names = {s.name for f in scale_factors() for s in f.expr.free_symbols}
-        names = names | factor_names
+        names = names | set(factor_names())
         pairs = priming_pairs(forms["lateral_unprimed"].parameters) \
             if forms and "lateral_unprimed" in forms else []
         related = [group for pair in pairs for group in pair if set(group) & names]
@@ -124,10 +123,10 @@ class _Evaluator:
                                                      for n in group if set(pair[0] + pair[1])
                                                      & names}
         self.random = random_points(names, RANDOM_POINTS, seed)
-        self.relations: dict[sp.Symbol, sp.Expr] = {}
+        self.relations: Mapping[sp.Symbol, sp.Expr] = {}
         if related and forms is not None:
             self.random = consistent_points(self.random, forms)
-            self.relations = primed_in_unprimed(forms)
+            self.relations = PrimedRelations(forms)
         self.values = dict(values) if values is not None else None
         self.aircraft = values_at(values) if values is not None else None
         self.merged = (values_at({**values, **hand_values}) if values is not None

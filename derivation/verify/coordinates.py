@@ -10,7 +10,7 @@ derived unprimed set.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Mapping
+from collections.abc import Collection, Iterator, Mapping
 from functools import lru_cache
 
 import numpy as np
@@ -21,9 +21,9 @@ from smallpert.derivation.verify.hand_file import HandSet
 from smallpert.derivation.verify.numeric import FloatArray, evaluate
 from smallpert.derivation.verify.symbols import airspeed, symbol
 
-__all__ = ["complete_values", "consistent_points", "display", "in_hand_coordinates",
-           "positive_speed", "priming_pairs", "primed_in_unprimed", "solved", "swap_map",
-           "values_at"]
+__all__ = ["PrimedRelations", "complete_values", "consistent_points", "display",
+           "in_hand_coordinates", "positive_speed", "primed_in_unprimed", "priming_pairs",
+           "solved", "swap_map", "values_at"]
 
 _UNPRIMED = "_unprimed"
 
@@ -184,6 +184,53 @@ def primed_in_unprimed(forms: Mapping[str, ExpectedForm]) -> dict[sp.Symbol, sp.
         solution = (inverse * column).applyfunc(sp.factor)
         out[symbol(primed[0])], out[symbol(primed[1])] = solution[0], solution[1]
     return out
+
+
+class PrimedRelations(Mapping[sp.Symbol, sp.Expr]):
+    """:func:`primed_in_unprimed`, computed when a value is first asked for.
+
+    Its keys, the primed lateral derivatives, are known from the names alone; the
+    expressions need the inverse of the inertia coupling, a symbolic factorisation that
+    only a difference mixing the two sets of derivatives calls for.
+
+    Parameters
+    ----------
+    forms : mapping of str to ExpectedForm
+        The derived forms; ``lateral_unprimed`` gives the inertia coupling (none: empty).
+
+    Examples
+    --------
+    >>> from smallpert.derivation.verify.expected import expected_from_emitted
+    >>> relations = PrimedRelations(expected_from_emitted())
+    >>> symbol("Lp") in relations, symbol("Lp_unprimed") in relations
+    (True, False)
+    >>> relations[symbol("Lp")]
+    Iz*(Ix*Lp_unprimed + Ixz*Np_unprimed)/(Ix*Iz - Ixz**2)
+    """
+
+    def __init__(self, forms: Mapping[str, ExpectedForm]) -> None:
+        self._forms = forms
+        form = forms.get("lateral_unprimed")
+        pairs = priming_pairs(form.parameters) if form is not None else []
+        self._keys = tuple(symbol(name) for primed, _unprimed in pairs for name in primed)
+        self._known = frozenset(self._keys)
+        self._values: dict[sp.Symbol, sp.Expr] | None = None
+
+    def __getitem__(self, key: sp.Symbol) -> sp.Expr:
+        if key not in self._known:
+            raise KeyError(key)
+        if self._values is None:
+            self._values = primed_in_unprimed(self._forms)
+        return self._values[key]
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._known
+
+    def __iter__(self) -> Iterator[sp.Symbol]:
+        return iter(self._keys)
+
+    def __len__(self) -> int:
+        return len(self._keys)
 
 
 def swap_map(names: Collection[str]) -> dict[sp.Symbol, sp.Symbol]:

@@ -5,11 +5,16 @@ second). :func:`expected_from_emitted` reads the same matrices back from
 ``generated/expressions.py`` — the derivation's own output, every entry as text — with the
 safe expression parser, in milliseconds; the tests prove the two routes give identical
 expressions, and the currency check of ``smallpert derive --check`` keeps the text current.
+
+Read back from the text, a matrix is parsed when it is first asked for: a hand file of the
+two four-state sets needs their M, A and B and the unprimed lateral M (the inertia
+coupling), not the six-state forms, so most of the text is never parsed in a run.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -22,18 +27,66 @@ __all__ = ["FORM_NAMES", "ExpectedForm", "expected_from_emitted", "expected_from
 FORM_NAMES = ("longitudinal", "longitudinal_extended", "lateral", "lateral_extended",
               "lateral_unprimed")
 
+#: Rows of entries as text (sympy ``str``), as ``generated/expressions.py`` holds a matrix.
+Rows = tuple[tuple[str, ...], ...]
+
+
+class _ParsedOnFirstUse:
+    """A matrix field of :class:`ExpectedForm`: given, or parsed from the form's text when
+    first read, then kept (a data descriptor, so that the frozen dataclass sets it)."""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.key = name
+
+    def __get__(self, form: ExpectedForm | None, owner: type) -> sp.Matrix | None:
+        if form is None:
+            return None  # the field's default: read from ``texts``
+        matrix = form.__dict__[self.key]
+        if matrix is None:
+            table = {parameter: symbol(parameter) for parameter in form.parameters}
+            matrix = sp.Matrix([[parse_expression(text, table) for text in row]
+                                for row in form.texts[self.key]])
+            form.__dict__[self.key] = matrix
+        return matrix
+
+    def __set__(self, form: ExpectedForm, matrix: sp.Matrix | None) -> None:
+        form.__dict__[self.key] = matrix
+
 
 @dataclass(frozen=True)
 class ExpectedForm:
-    """A derived form M·ẋ = A·x + B·u: names and sympy matrices (real symbols)."""
+    """A derived form M·ẋ = A·x + B·u: names and sympy matrices (real symbols).
+
+    A matrix not given is read from ``texts`` (rows of entries as text, keys ``M``,
+    ``A``, ``B``) by the safe expression parser when it is first used, and kept.
+
+    Parameters
+    ----------
+    name : str
+        The form's name (:data:`FORM_NAMES`).
+    states, inputs, parameters : tuple of str
+        Its state, input and parameter names, in order.
+    M, A, B : sympy.Matrix, optional
+        The matrices of M·ẋ = A·x + B·u (default: from ``texts``).
+    texts : mapping of str to rows of str, optional
+        The matrices not given, as text.
+
+    Examples
+    --------
+    >>> form = ExpectedForm("f", ("x",), ("u",), ("a",),
+    ...                     texts={"M": (("1",),), "A": (("-a",),), "B": (("2*a",),)})
+    >>> form.A, form.B
+    (Matrix([[-a]]), Matrix([[2*a]]))
+    """
 
     name: str
     states: tuple[str, ...]
     inputs: tuple[str, ...]
     parameters: tuple[str, ...]
-    M: sp.Matrix
-    A: sp.Matrix
-    B: sp.Matrix
+    M: sp.Matrix = _ParsedOnFirstUse()
+    A: sp.Matrix = _ParsedOnFirstUse()
+    B: sp.Matrix = _ParsedOnFirstUse()
+    texts: Mapping[str, Rows] = field(default_factory=dict, repr=False, compare=False)
 
 
 def expected_from_forms() -> dict[str, ExpectedForm]:
@@ -51,12 +104,10 @@ def expected_from_forms() -> dict[str, ExpectedForm]:
             for f in forms()}
 
 
-def _matrix(rows: tuple[tuple[str, ...], ...], table: dict[str, sp.Expr]) -> sp.Matrix:
-    return sp.Matrix([[parse_expression(text, table) for text in row] for row in rows])
-
-
 def expected_from_emitted() -> dict[str, ExpectedForm]:
     """Every derived form, read back from ``generated/expressions.py``.
+
+    The matrices are parsed when first used (:class:`ExpectedForm`).
 
     Examples
     --------
@@ -66,10 +117,7 @@ def expected_from_emitted() -> dict[str, ExpectedForm]:
     """
     from smallpert.generated import expressions
 
-    out = {}
-    for name, form in expressions.FORMS.items():
-        table = {parameter: symbol(parameter) for parameter in form["parameters"]}
-        out[name] = ExpectedForm(name, tuple(form["states"]), tuple(form["inputs"]),
-                                 tuple(form["parameters"]), _matrix(form["M"], table),
-                                 _matrix(form["A"], table), _matrix(form["B"], table))
-    return out
+    return {name: ExpectedForm(name, tuple(form["states"]), tuple(form["inputs"]),
+                               tuple(form["parameters"]),
+                               texts={key: form[key] for key in "MAB"})
+            for name, form in expressions.FORMS.items()}

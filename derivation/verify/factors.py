@@ -18,8 +18,8 @@ import sympy as sp
 
 from smallpert.derivation.verify.symbols import airspeed, symbol
 
-__all__ = ["DEGREES", "DIMENSIONLESS", "Factor", "coefficient_factor", "factor_text",
-           "scale_factors"]
+__all__ = ["DEGREES", "DIMENSIONLESS", "QUANTITIES", "Factor", "coefficient_factor",
+           "factor_names", "factor_text", "scale_factors"]
 
 DIMENSIONLESS = ("dimensional and dimensionless derivatives mixed: {label} belongs to "
                   "the dimensionless equations, but CR-2144's dimensional derivatives are "
@@ -49,6 +49,22 @@ _EQUATION_OF = {"m": "force", "Iy": "pitching-moment", "Ix": "rolling-moment",
                 "Iz": "yawing-moment"}
 
 
+#: The quantities the factors are made of, beyond the airspeed V = sqrt(U0² + W0²).
+QUANTITIES = ("rho", "S", "m", "cbar", "b", "Ix", "Iy", "Iz")
+
+
+def factor_names() -> tuple[str, ...]:
+    """The names of every symbol in the scale factors (without building them).
+
+    Examples
+    --------
+    >>> sorted(factor_names()) == sorted({s.name for f in scale_factors()
+    ...                                   for s in f.expr.free_symbols})
+    True
+    """
+    return (*QUANTITIES, "U0", "W0")
+
+
 @lru_cache(maxsize=1)
 def scale_factors() -> tuple[Factor, ...]:
     """The named scale factors tested, simplest first (each also as its reciprocal).
@@ -58,8 +74,7 @@ def scale_factors() -> tuple[Factor, ...]:
     >>> [f.label for f in scale_factors()][:4]
     ['V', '1/V', 'V²', '1/V²']
     """
-    rho, S, m, c, b, Ix, Iy, Iz = (symbol(n) for n in
-                                    ("rho", "S", "m", "cbar", "b", "Ix", "Iy", "Iz"))
+    rho, S, m, c, b, Ix, Iy, Iz = (symbol(n) for n in QUANTITIES)
     V = airspeed()
     simple = [("V", V, _SPEED), ("V²", V**2, _SPEED), ("c̄/(2V)", c / (2 * V), _RATE),
               ("b/(2V)", b / (2 * V), _RATE), ("c̄/V", c / V, _RATE), ("b/V", b / V, _RATE),

@@ -12,6 +12,7 @@ for an entry that is a number typed to finite precision (a short constant such a
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,7 +50,7 @@ class Item:
     hint: str = ""
     #: Primed derivatives in terms of the unprimed ones, substituted before the symbolic
     #: identity test when the entries mix the two sets (empty otherwise).
-    relations: dict[sp.Symbol, sp.Expr] = field(default_factory=dict, repr=False)
+    relations: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict, repr=False)
 
     @property
     def constant(self) -> bool:

@@ -54,7 +54,7 @@ def evaluate(expr: sp.Expr, values: Mapping[str, FloatArray | float]
     """
     with np.errstate(all="ignore"):
         value, magnitude = _walk(expr, values, {})
-    shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+    shape = _common_shape(values)
     return (np.broadcast_to(np.asarray(value, dtype=float), shape),
             np.broadcast_to(np.asarray(magnitude, dtype=float), shape))
 
@@ -72,7 +72,7 @@ def evaluate_all(exprs: list[sp.Expr], values: Mapping[str, FloatArray | float]
         Points by symbol name.
     """
     memo: dict[sp.Basic, tuple[FloatArray, FloatArray]] = {}
-    shape = np.broadcast_shapes(*(np.shape(v) for v in values.values()))
+    shape = _common_shape(values)
     out: list[tuple[FloatArray, FloatArray] | None] = []
     with np.errstate(all="ignore"):
         for expr in exprs:
@@ -84,6 +84,13 @@ def evaluate_all(exprs: list[sp.Expr], values: Mapping[str, FloatArray | float]
             out.append((np.broadcast_to(np.asarray(value, dtype=float), shape),
                         np.broadcast_to(np.asarray(magnitude, dtype=float), shape)))
     return out
+
+
+def _common_shape(values: Mapping[str, FloatArray | float]) -> tuple[int, ...]:
+    # The distinct shapes only: the points share one shape, and broadcasting each of
+    # dozens of names' arrays again would cost more than the evaluation.
+    return np.broadcast_shapes(*{v.shape if isinstance(v, np.ndarray) else np.shape(v)
+                                 for v in values.values()})
 
 
 def _walk(expr: sp.Basic, values: Mapping[str, FloatArray | float],
