@@ -17,6 +17,7 @@ derivatives of either sign with magnitudes 0.2..2.
 
 from __future__ import annotations
 
+import random
 from collections.abc import Mapping
 
 import numpy as np
@@ -188,26 +189,33 @@ def random_points(names: set[str] | frozenset[str], count: int, seed: int = 0
     >>> bool(np.all(points["Ix"] * points["Iz"] > points["Ixz"] ** 2))
     True
     """
-    rng = np.random.default_rng(seed)
+    # The standard library's generator: numpy.random would be one more import (about
+    # 20 ms, a twentieth of the command), and its stream is fixed across versions.
+    rng = random.Random(seed)
+
+    def uniform(low: float, high: float) -> FloatArray:
+        return np.array([rng.uniform(low, high) for _ in range(count)])
+
     wanted = set(names) | ({"U0"} if "W0" in names else set()) | (
         {"Ix", "Iz"} if "Ixz" in names else set())
     points: dict[str, FloatArray] = {}
     for name in sorted(wanted - {"W0", "Ixz"}):
         if name == "U0":
-            points[name] = rng.uniform(100.0, 900.0, count)
+            points[name] = uniform(100.0, 900.0)
         elif name == "theta0":
-            points[name] = rng.uniform(-0.5, 0.5, count)
+            points[name] = uniform(-0.5, 0.5)
         elif name in ("Ix", "Iz"):
-            points[name] = np.exp(rng.uniform(np.log(1e3), np.log(1e5), count))
+            points[name] = np.exp(uniform(np.log(1e3), np.log(1e5)))
         elif name in _POSITIVE:
             low, high = _POSITIVE[name]
-            points[name] = rng.uniform(low, high, count)
+            points[name] = uniform(low, high)
         else:
             high = 0.5 if name in _SMALL else 2.0
             low = 0.05 if name in _SMALL else 0.2
-            points[name] = rng.choice([-1.0, 1.0], count) * rng.uniform(low, high, count)
+            signs = np.array([rng.choice((-1.0, 1.0)) for _ in range(count)])
+            points[name] = signs * uniform(low, high)
     if "W0" in wanted:
-        points["W0"] = rng.uniform(-0.2, 0.2, count) * points["U0"]
+        points["W0"] = uniform(-0.2, 0.2) * points["U0"]
     if "Ixz" in wanted:
-        points["Ixz"] = rng.uniform(-0.5, 0.5, count) * np.sqrt(points["Ix"] * points["Iz"])
+        points["Ixz"] = uniform(-0.5, 0.5) * np.sqrt(points["Ix"] * points["Iz"])
     return {name: points[name] for name in sorted(points)}
