@@ -72,6 +72,21 @@ def _sym(name: str) -> sp.Symbol:
     return sp.Symbol(name, real=True)
 
 
+def expand_cancel(matrix: sp.Matrix) -> sp.Matrix:
+    """Each entry of ``matrix`` in lowest terms (:func:`sympy.cancel`), then expanded.
+
+    The forms share many entries (an extended form contains its short form; the primed
+    and wind forms are built from the same blocks): each distinct expression is brought
+    to lowest terms once per process, and every matrix gets the same result for it.
+    """
+    return matrix.applyfunc(_expand_cancel)
+
+
+@lru_cache(maxsize=4096)
+def _expand_cancel(expression: sp.Expr) -> sp.Expr:
+    return sp.expand(sp.cancel(expression))
+
+
 def _normalised_full(force_model: ForceModel) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
     """The 12-state system with each dynamic row divided by its mass or inertia."""
     return tuple(m.copy() for m in _normalised_full_cached(force_model))
@@ -154,7 +169,9 @@ def _output_rows(states: tuple[str, ...]) -> tuple[tuple[str, ...], sp.Matrix]:
         exact = {"alpha": alpha, "gamma": theta - alpha, "V": sp.sqrt(u**2 + w**2)}
         at_reference = {u: U0, w: W0}
         for output in (q.name for q in OUTPUTS):
-            row = [sp.simplify(sp.diff(exact[output], _sym(s)).subs(at_reference))
+            # The partial derivatives are rational in U0, W0 and √(U0² + W0²): cancel
+            # brings them to lowest terms (the test compares it with sympy.simplify).
+            row = [sp.cancel(sp.diff(exact[output], _sym(s)).subs(at_reference))
                    for s in states]
             rows.append(row)
             names.append(output)
@@ -215,8 +232,8 @@ def _lateral(force_model: ForceModel, extended: bool, primed: bool) -> Form:
             pairs[_sym(f"L{variable}_unprimed")] = unprime[0].xreplace(relation)
             pairs[_sym(f"N{variable}_unprimed")] = unprime[1].xreplace(relation)
         excluded = {_sym(n): sp.Integer(0) for n in force_model.excluded}
-        M_, A_, B_ = (m.xreplace(pairs).xreplace(excluded).applyfunc(sp.cancel)
-                      .applyfunc(sp.expand) for m in (M_, A_, B_))
+        M_, A_, B_ = (expand_cancel(m.xreplace(pairs).xreplace(excluded))
+                      for m in (M_, A_, B_))
         derivatives = SIDE_FORCE_DERIVATIVES + PRIMED_ROLL_YAW_DERIVATIVES
         extra = ()
     order = tuple(q.name for q in derivatives) + REFERENCE_PARAMETERS + extra

@@ -21,9 +21,11 @@ linearisation of β = asin(v/V) about v = 0.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
-from smallpert.derivation.forms import Form
+from smallpert.derivation.forms import Form, expand_cancel
 
 __all__ = ["WIND_STATES", "body_from_wind", "wind_form"]
 
@@ -47,26 +49,52 @@ def body_from_wind() -> sp.Matrix:
     [U0/sqrt(U0**2 + W0**2), -W0],
     [W0/sqrt(U0**2 + W0**2),  U0]])
     """
+    return _body_from_wind().copy()
+
+
+@lru_cache(maxsize=1)
+def _body_from_wind() -> sp.Matrix:
     U0, W0, V, alpha = _sym("U0"), _sym("W0"), _sym("V"), _sym("alpha")
     V0, alpha0 = sp.sqrt(U0**2 + W0**2), sp.atan2(W0, U0)
     body = sp.Matrix([V * sp.cos(alpha), V * sp.sin(alpha)])
     reference = {V: V0, alpha: alpha0}
-    at_reference = body.xreplace(reference).applyfunc(sp.simplify)
-    if at_reference != sp.Matrix([U0, W0]):
+    # sympy evaluates cos(atan2(W0, U0)) = U0/V0 and sin(atan2(W0, U0)) = W0/V0 on
+    # construction, so the reference and the Jacobian come out in lowest terms.
+    if body.xreplace(reference) != sp.Matrix([U0, W0]):
         raise ValueError("the change of variables does not pass through (U0, W0)")
-    return body.jacobian([V, alpha]).xreplace(reference).applyfunc(sp.simplify)
+    return body.jacobian([V, alpha]).xreplace(reference)
 
 
 def _blocks(states: tuple[str, ...]) -> tuple[sp.Matrix, sp.Matrix]:
     """P (body states from wind states) and Q = P⁻¹ restricted to the rows it solves."""
+    P, Q = _blocks_cached(states)
+    return P.copy(), Q.copy()
+
+
+@lru_cache(maxsize=1)
+def _wind_from_body() -> sp.Matrix:
+    """T⁻¹ = ∂(V, α)/∂(u, w) at the reference, from V = √(u² + w²), α = atan2(w, u).
+
+    By the inverse-function theorem this Jacobian of the inverse change of variables is
+    the inverse of :func:`body_from_wind` (the tests check T·T⁻¹ = I); differentiating is
+    far cheaper than sympy's elimination with its zero tests on the pivots.
+    """
+    U0, W0, u, w = _sym("U0"), _sym("W0"), _sym("u"), _sym("w")
+    wind = sp.Matrix([sp.sqrt(u**2 + w**2), sp.atan2(w, u)])
+    return wind.jacobian([u, w]).xreplace({u: U0, w: W0})
+
+
+@lru_cache(maxsize=8)
+def _blocks_cached(states: tuple[str, ...]) -> tuple[sp.Matrix, sp.Matrix]:
+    # P is the identity but for the (u, w) block T, so P⁻¹ is the identity but for T⁻¹.
     n = len(states)
-    P = sp.eye(n)
+    P, Q = sp.eye(n), sp.eye(n)
     i, j = states.index("u"), states.index("w")
-    T = body_from_wind()
+    T, T_inverse = _body_from_wind(), _wind_from_body()
     for a, row in enumerate((i, j)):
         for b, col in enumerate((i, j)):
             P[row, col] = T[a, b]
-    Q = P.inv().applyfunc(sp.simplify)
+            Q[row, col] = T_inverse[a, b]
     return P, Q
 
 
@@ -89,15 +117,12 @@ def wind_form(body: Form) -> Form:
     """
     P, Q = _blocks(body.states)
 
-    def tidy(matrix: sp.Matrix) -> sp.Matrix:
-        return matrix.applyfunc(lambda e: sp.expand(sp.cancel(e)))
-
-    M_, A_, B_ = tidy(Q * body.M * P), tidy(Q * body.A * P), tidy(Q * body.B)
+    M_, A_, B_ = (expand_cancel(m) for m in (Q * body.M * P, Q * body.A * P, Q * body.B))
     states = tuple(WIND_STATES.get(s, s) for s in body.states)
     body_outputs = body.C * P
     rows = [list(sp.eye(len(states)).row(k)) for k in range(len(states))]
     for name in _EXTRA_OUTPUTS:
-        rows.append([sp.simplify(e) for e in body_outputs.row(body.outputs.index(name))])
+        rows.append([sp.cancel(e) for e in body_outputs.row(body.outputs.index(name))])
     name = body.name.replace("longitudinal", "longitudinal_wind")
     title = body.title.replace("body axes", "flight-path (wind) axes, states V and alpha")
     return Form(name, title, states, body.inputs, body.parameters, M_, A_, B_,
