@@ -10,8 +10,10 @@ on disk, including the set of files (:func:`differences`, :func:`state`).
 from __future__ import annotations
 
 import difflib
+from functools import partial
 from pathlib import Path
 
+from smallpert.derivation import parallel
 from smallpert.derivation.emit_c import c_header, c_source
 from smallpert.derivation.emit_casadi import casadi_module
 from smallpert.derivation.emit_expressions import expressions_module
@@ -37,32 +39,65 @@ FIX_COMMAND = "smallpert derive"
 IGNORED_PARTS = ("__pycache__",)
 
 
-def render(force_model: ForceModel | None = None) -> dict[str, str]:
-    """Every generated file, keyed by its path relative to generated/ (POSIX form)."""
+def render(force_model: ForceModel | None = None, *, processes: int = 2) -> dict[str, str]:
+    """Every generated file, keyed by its path relative to generated/ (POSIX form).
+
+    Parameters
+    ----------
+    force_model : ForceModel, optional
+        The model to derive; the default model when omitted.
+    processes : int
+        2 (the default) to run the emitters in two processes after the derivation
+        (:func:`smallpert.derivation.parallel.texts`), 1 to run them all in this one. The
+        files are the same either way.
+    """
     force_model = force_model or ForceModel()
-    all_forms = forms(force_model)
-    prime, unprime, _symbols = priming_relations()
-    s, steps = expansion(force_model)
-    files: dict[str, str] = {}
-    for form in all_forms:
-        files[f"{form.name}.py"] = numpy_module(form)
-        files[f"octave/{form.name}_matrices.m"] = octave_function(form)
-        files[f"js/{form.name}.js"] = js_module(form)
-        files[f"latex/{form.name}.tex"] = form_tex(form)
-        files[f"c/{form.name}.h"] = c_header(form)
-        files[f"c/{form.name}.c"] = c_source(form)
-    files["priming.py"] = priming_module(prime, unprime)
-    files["metadata.py"] = metadata_module()
-    files["expressions.py"] = expressions_module(all_forms)
-    files["casadi_models.py"] = casadi_module(all_forms)
-    files["latex/assumptions.tex"] = assumptions_tex()
-    files["latex/nonlinear.tex"] = nonlinear_tex()
-    files["latex/perturbation.tex"] = perturbation_tex(s, steps)
-    files["latex/derivation.tex"] = handout_tex(all_forms)
-    files["MODEL.md"] = model_card(all_forms, force_model.excluded)
+    here, there = emitter_jobs(force_model)
+    files = parallel.texts(here, there, processes=processes)
     modules = tuple(sorted(name[:-3] for name in files if name.endswith(".py")))
     files["__init__.py"] = package_init(modules)
     return dict(sorted(files.items()))
+
+
+def emitter_jobs(force_model: ForceModel) -> tuple[list[parallel.Job], list[parallel.Job]]:
+    """The derivation, then every emitter as a job, in two shares of about equal time.
+
+    The files of one form share their common-subexpression elimination, so they stay in
+    one share; the share run by the child holds the lateral forms' files.
+    """
+    all_forms = forms(force_model)
+    prime, unprime, _symbols = priming_relations()
+    s, steps = expansion(force_model)
+    per_form: dict[str, list[parallel.Job]] = {}
+    for form in all_forms:
+        per_form[form.name] = [
+            (f"{form.name}.py", partial(numpy_module, form)),
+            (f"octave/{form.name}_matrices.m", partial(octave_function, form)),
+            (f"js/{form.name}.js", partial(js_module, form)),
+            (f"latex/{form.name}.tex", partial(form_tex, form)),
+            (f"c/{form.name}.h", partial(c_header, form)),
+            (f"c/{form.name}.c", partial(c_source, form)),
+        ]
+    here: list[parallel.Job] = [
+        job for form in all_forms if not form.name.startswith("lateral")
+        for job in per_form[form.name]]
+    here += [
+        ("casadi_models.py", partial(casadi_module, all_forms)),
+        ("latex/nonlinear.tex", nonlinear_tex),
+        ("metadata.py", metadata_module),
+        ("latex/assumptions.tex", assumptions_tex),
+        ("latex/derivation.tex", partial(handout_tex, all_forms)),
+        ("MODEL.md", partial(model_card, all_forms, force_model.excluded)),
+    ]
+    there: list[parallel.Job] = [
+        job for form in all_forms if form.name.startswith("lateral")
+        for job in per_form[form.name]]
+    there += [
+        ("latex/perturbation.tex", partial(perturbation_tex, s, steps)),
+        ("expressions.py", partial(expressions_module, all_forms)),
+        ("priming.py", partial(priming_module, prime, unprime)),
+    ]
+    return here, there
 
 
 def files_on_disk(directory: Path) -> dict[str, str]:

@@ -200,6 +200,12 @@ def priming_relations() -> tuple[sp.Matrix, sp.Matrix, dict[str, sp.Symbol]]:
     Returns ``(prime, unprime, symbols)``: 2×1 matrices giving (L', N') in terms of generic
     unprimed (L, N) and the inverse, with the inertia symbols used.
     """
+    prime, unprime, symbols = _priming_relations()
+    return prime.copy(), unprime.copy(), dict(symbols)
+
+
+@lru_cache(maxsize=1)
+def _priming_relations() -> tuple[sp.Matrix, sp.Matrix, dict[str, sp.Symbol]]:
     Ix, Iz, Ixz = (_sym(n) for n in LATERAL_INERTIAS)
     L, N, Lp, Np = (_sym(n) for n in ("L", "N", "L_primed", "N_primed"))
     # Rows p and r of the unprimed lateral M, from the rigid-body equations divided by Ix, Iz.

@@ -87,6 +87,66 @@ class ExpansionSteps:
     linear: sp.Matrix          # the ε¹ terms with the trim solution substituted
 
 
+def first_order_term(expression: sp.Expr, epsilon: sp.Symbol) -> sp.Expr:
+    """The coefficient of ε¹ in ``expression``: d/dε at ε = 0, without the derivative at ε.
+
+    The value and the ε-derivative at ε = 0 of every subexpression are carried up the tree
+    together (forward differentiation with dual numbers): the sum and product rules, the
+    power rule for constant exponents, the chain rule for functions of one argument.
+    Differentiating at a general ε and then setting ε = 0 builds every product-rule term
+    in full first, only to drop most of them; this builds the surviving ones alone. A
+    node of another kind is differentiated by sympy and then evaluated at ε = 0.
+
+    Parameters
+    ----------
+    expression : sympy.Expr
+        An expression in ``epsilon`` and other symbols.
+    epsilon : sympy.Symbol
+        The perturbation parameter.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> e, a, t = sp.symbols("epsilon a theta")
+    >>> first_order_term(sp.sin(t + e * a) * (1 + e), e)
+    a*cos(theta) + sin(theta)
+    """
+    zero = sp.Integer(0)
+    seen: dict[sp.Expr, tuple[sp.Expr, sp.Expr]] = {}
+    variable = sp.Dummy("x")
+
+    def dual(node: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+        if node in seen:
+            return seen[node]
+        if node == epsilon:
+            result = (zero, sp.Integer(1))
+        elif node.is_Atom:
+            result = (node, zero)
+        elif node.is_Add:
+            parts = [dual(a) for a in node.args]
+            result = (sp.Add(*(v for v, _ in parts)), sp.Add(*(d for _, d in parts)))
+        elif node.is_Mul:
+            parts = [dual(a) for a in node.args]
+            values = [v for v, _ in parts]
+            terms = [sp.Mul(*values[:i], d, *values[i + 1:])
+                     for i, (_, d) in enumerate(parts) if d != 0]
+            result = (sp.Mul(*values), sp.Add(*terms))
+        elif node.is_Pow and not node.exp.has(epsilon):
+            base, rate = dual(node.base)
+            result = (base**node.exp, node.exp * base**(node.exp - 1) * rate)
+        elif isinstance(node, sp.Function) and len(node.args) == 1:
+            argument, rate = dual(node.args[0])
+            slope = sp.diff(node.func(variable), variable).xreplace({variable: argument})
+            result = (node.func(argument), slope * rate if rate != 0 else zero)
+        else:
+            result = (node.xreplace({epsilon: zero}),
+                      sp.diff(node, epsilon).xreplace({epsilon: zero}))
+        seen[node] = result
+        return result
+
+    return dual(expression)[1]
+
+
 def expand_first_order(s: Setting) -> ExpansionSteps:
     """Route (a): substitute x = x0 + ε·Δx and keep the terms of first order in ε.
 
@@ -112,21 +172,39 @@ def expand_first_order(s: Setting) -> ExpansionSteps:
         raise ValueError("the zeroth-order (trim) equations do not have a unique solution")
     trim = {k: solution[0][k] for k in unknowns}
 
-    first = substituted.diff(eps).xreplace({eps: sp.Integer(0)}).applyfunc(sp.expand)
-    linear = first.subs(trim).applyfunc(sp.expand)
+    first = substituted.applyfunc(lambda e: sp.expand(first_order_term(e, eps)))
+    # The trim unknowns are symbols: replacing them structurally is what subs would do.
+    linear = first.xreplace(trim).applyfunc(sp.expand)
     return ExpansionSteps(eps, substituted, zeroth, trim, first, linear)
 
 
 def matrices_from_linear(s: Setting, linear: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
-    """Coefficient matrices of equations ``linear = 0`` that read E·Δẋ − A·Δx − B·Δu = 0."""
-    dx, dxdot, du = perturbation_symbols(s)
-    E = linear.jacobian(dxdot)
-    A = -linear.jacobian(dx)
-    B = -linear.jacobian(du)
-    remainder = (linear - E * dxdot + A * dx + B * du).applyfunc(sp.expand)
-    if remainder != sp.zeros(*remainder.shape):
-        raise ValueError("the first-order equations are not linear in the perturbations")
-    return E, A, B
+    """Coefficient matrices of equations ``linear = 0`` that read E·Δẋ − A·Δx − B·Δu = 0.
+
+    ``linear`` is expanded: each of its terms is a coefficient times one perturbation, and
+    the terms are sorted by their perturbation (the Jacobians of ``linear`` with respect to
+    Δẋ, Δx and Δu, which the tests compute as the other route, without differentiating).
+    A term with no perturbation, or with a product or power of them, is not linear.
+    """
+    groups = perturbation_symbols(s)  # Δx, Δẋ, Δu
+    sign = (-1, 1, -1)  # A and B are on the right-hand side
+    where = {symbol: (g, j) for g, group in enumerate(groups) for j, symbol in enumerate(group)}
+    terms: dict[tuple[int, int, int], list[sp.Expr]] = {}
+    for i in range(linear.rows):
+        for term in sp.Add.make_args(linear[i]):
+            if term == 0:
+                continue
+            coefficient, perturbation = term.as_independent(*where, as_Add=False)
+            if perturbation not in where:
+                raise ValueError("the first-order equations are not linear in the perturbations")
+            terms.setdefault((i, *where[perturbation]), []).append(coefficient)
+
+    def matrix(g: int) -> sp.Matrix:
+        return sp.Matrix(linear.rows, len(groups[g]),
+                         lambda i, j: sp.Add(*terms.get((i, g, j), ())) * sign[g])
+
+    dx_block, dxdot_block, du_block = (matrix(g) for g in range(3))
+    return dxdot_block, dx_block, du_block
 
 
 def jacobian_linearization(s: Setting) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:

@@ -2,7 +2,10 @@
 
 ``smallpert derive`` takes a few targeted steps where a general one gives the same
 expression: ``cancel`` where ``simplify`` was used, the Jacobian of the inverse change of
-variables where a matrix was inverted by elimination. Each test here computes both routes
+variables where a matrix was inverted by elimination, the first-order terms carried up the
+expression tree where the whole derivative was built and then evaluated at ε = 0, the
+coefficients of the linear equations sorted out term by term where they were
+differentiated. Each test here computes both routes
 and asserts that they give identical sympy expressions (structural equality, which is
 what makes the emitted files byte-identical), not merely equal values.
 """
@@ -14,7 +17,14 @@ import sympy as sp
 
 from smallpert.derivation import forms as forms_module
 from smallpert.derivation import wind
+from smallpert.derivation.force_model import ForceModel
 from smallpert.derivation.names import OUTPUTS
+from smallpert.derivation.perturbation import (
+    expansion,
+    first_order_term,
+    matrices_from_linear,
+    perturbation_symbols,
+)
 
 LONGITUDINAL = ("u", "w", "q", "theta")
 LONGITUDINAL_EXTENDED = ("u", "w", "q", "theta", "x_E", "h")
@@ -65,3 +75,40 @@ def test_wind_output_rows_equal_the_simplified_products(states):
     for name in ("u", "w", "gamma"):
         expected = [sp.simplify(e) for e in body_outputs.row(body.outputs.index(name))]
         assert list(form.C.row(form.outputs.index(name))) == expected, name
+
+
+MODELS = [ForceModel(), ForceModel(frozenset({"Mwdot", "Xq"}))]
+
+
+@pytest.mark.parametrize("force_model", MODELS, ids=["default", "without Mwdot and Xq"])
+def test_first_order_terms_equal_the_derivative_at_zero(force_model):
+    _setting, steps = expansion(force_model)
+    eps = steps.epsilon
+    by_derivative = steps.substituted.diff(eps).xreplace({eps: 0}).applyfunc(sp.expand)
+    assert steps.first_order == by_derivative
+
+
+def test_first_order_term_of_a_quotient_and_a_power_of_epsilon():
+    # 1/(1 + ε·a) = 1 − ε·a + ...; (c + ε·b)^ε = 1 + ε·log c + ... (a node for sympy's diff)
+    eps, a, b, c = sp.symbols("epsilon a b c", positive=True)
+    assert first_order_term(1 / (1 + eps * a), eps) == -a
+    assert sp.simplify(first_order_term((c + eps * b) ** eps, eps) - sp.log(c)) == 0
+
+
+@pytest.mark.parametrize("force_model", MODELS, ids=["default", "without Mwdot and Xq"])
+def test_coefficient_matrices_equal_the_jacobians_of_the_linear_equations(force_model):
+    setting, steps = expansion(force_model)
+    dx, dxdot, du = perturbation_symbols(setting)
+    E, A, B = matrices_from_linear(setting, steps.linear)
+    assert E == steps.linear.jacobian(dxdot)
+    assert A == -steps.linear.jacobian(dx)
+    assert B == -steps.linear.jacobian(du)
+
+
+def test_a_product_of_perturbations_is_refused():
+    setting, steps = expansion(ForceModel())
+    dx, _dxdot, _du = perturbation_symbols(setting)
+    quadratic = steps.linear.copy()
+    quadratic[0] += dx[0] * dx[1]
+    with pytest.raises(ValueError, match="not linear"):
+        matrices_from_linear(setting, quadratic)
