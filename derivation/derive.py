@@ -10,13 +10,13 @@ on disk, including the set of files (:func:`differences`, :func:`state`).
 from __future__ import annotations
 
 import difflib
-from functools import partial
+from collections.abc import Callable
 from pathlib import Path
 
 from smallpert.derivation import parallel
 from smallpert.derivation.emit_c import c_header, c_source
-from smallpert.derivation.emit_casadi import casadi_module
-from smallpert.derivation.emit_expressions import expressions_module
+from smallpert.derivation.emit_casadi import casadi_module, form_function, rigid_body_functions
+from smallpert.derivation.emit_expressions import expressions_module, form_entry
 from smallpert.derivation.emit_js import js_module
 from smallpert.derivation.emit_latex import (
     assumptions_tex,
@@ -30,8 +30,14 @@ from smallpert.derivation.emit_model_card import model_card
 from smallpert.derivation.emit_numpy import numpy_module, package_init, priming_module
 from smallpert.derivation.emit_octave import octave_function
 from smallpert.derivation.force_model import ForceModel
-from smallpert.derivation.forms import forms, priming_relations
-from smallpert.derivation.perturbation import expansion
+from smallpert.derivation.forms import (
+    FORM_NAMES,
+    Form,
+    forms,
+    priming_relations,
+    shared_derivation,
+)
+from smallpert.derivation.perturbation import ExpansionSteps, Setting, expansion
 
 #: The generated/ folder beside this derivation (of a source checkout, or of an installed copy).
 GENERATED = Path(__file__).resolve().parent.parent / "generated"
@@ -39,65 +45,86 @@ FIX_COMMAND = "smallpert derive"
 IGNORED_PARTS = ("__pycache__",)
 
 
+#: The forms derived and emitted by the forked child of :func:`render`; this process takes
+#: the others. Two shares of about equal time: the primed lateral forms cost an elimination,
+#: the wind forms a change of variables, and their emitters print the longest expressions.
+CHILD_FORMS = ("lateral", "lateral_extended", "longitudinal_wind_extended")
+
+
 def render(force_model: ForceModel | None = None, *, processes: int = 2) -> dict[str, str]:
     """Every generated file, keyed by its path relative to generated/ (POSIX form).
+
+    The expansion and the 12-state system, which every form needs, are derived first; the
+    forms and their emitters then run in two processes (:func:`parallel.both`), the
+    forms of :data:`CHILD_FORMS` in the child, and the files that gather every form are
+    assembled from the pieces of both.
 
     Parameters
     ----------
     force_model : ForceModel, optional
         The model to derive; the default model when omitted.
     processes : int
-        2 (the default) to run the emitters in two processes after the derivation
-        (:func:`smallpert.derivation.parallel.texts`), 1 to run them all in this one. The
-        files are the same either way.
+        2 (the default) to use two processes, 1 to do everything in this one. The files
+        are the same either way.
     """
     force_model = force_model or ForceModel()
-    here, there = emitter_jobs(force_model)
-    files = parallel.texts(here, there, processes=processes)
+    s, steps = expansion(force_model)
+    shared_derivation(force_model)
+    mine = tuple(name for name in FORM_NAMES if name not in CHILD_FORMS)
+    here, there = parallel.both(
+        lambda: _share(force_model, mine, lambda: _own_files(s, steps)),
+        lambda: _share(force_model, CHILD_FORMS, _child_files),
+        processes=processes)
+    built, files, functions, entries = ({**a, **b} for a, b in zip(here, there))
+    all_forms = tuple(built[name] for name in FORM_NAMES)
+    files["expressions.py"] = expressions_module(all_forms, entries)
+    files["casadi_models.py"] = casadi_module(
+        all_forms, functions, rigid_body=files.pop(_RIGID_BODY))
+    files["latex/derivation.tex"] = handout_tex(all_forms)
+    files["MODEL.md"] = model_card(all_forms, force_model.excluded)
     modules = tuple(sorted(name[:-3] for name in files if name.endswith(".py")))
     files["__init__.py"] = package_init(modules)
     return dict(sorted(files.items()))
 
 
-def emitter_jobs(force_model: ForceModel) -> tuple[list[parallel.Job], list[parallel.Job]]:
-    """The derivation, then every emitter as a job, in two shares of about equal time.
+# Not a file: the CasADi builders of the 6-DOF equations, a piece of casadi_models.py.
+_RIGID_BODY = "casadi rigid body"
+Share = tuple[dict[str, Form], dict[str, str], dict[str, str], dict[str, str]]
 
-    The files of one form share their common-subexpression elimination, so they stay in
-    one share; the share run by the child holds the lateral forms' files.
-    """
-    all_forms = forms(force_model)
+
+def _share(force_model: ForceModel, names: tuple[str, ...],
+           other_files: Callable[[], dict[str, str]]) -> Share:
+    """The forms named, their files, their CasADi and expressions pieces, other files."""
+    built = forms(force_model, names)
+    files: dict[str, str] = {}
+    for form in built:
+        files[f"{form.name}.py"] = numpy_module(form)
+        files[f"octave/{form.name}_matrices.m"] = octave_function(form)
+        files[f"js/{form.name}.js"] = js_module(form)
+        files[f"latex/{form.name}.tex"] = form_tex(form)
+        files[f"c/{form.name}.h"] = c_header(form)
+        files[f"c/{form.name}.c"] = c_source(form)
+    files.update(other_files())
+    return ({form.name: form for form in built}, files,
+            {form.name: form_function(form) for form in built},
+            {form.name: form_entry(form) for form in built})
+
+
+def _own_files(s: Setting, steps: ExpansionSteps) -> dict[str, str]:
+    return {
+        _RIGID_BODY: rigid_body_functions(),
+        "latex/perturbation.tex": perturbation_tex(s, steps),
+        "latex/nonlinear.tex": nonlinear_tex(),
+        "metadata.py": metadata_module(),
+        "latex/assumptions.tex": assumptions_tex(),
+    }
+
+
+def _child_files() -> dict[str, str]:
     prime, unprime, _symbols = priming_relations()
-    s, steps = expansion(force_model)
-    per_form: dict[str, list[parallel.Job]] = {}
-    for form in all_forms:
-        per_form[form.name] = [
-            (f"{form.name}.py", partial(numpy_module, form)),
-            (f"octave/{form.name}_matrices.m", partial(octave_function, form)),
-            (f"js/{form.name}.js", partial(js_module, form)),
-            (f"latex/{form.name}.tex", partial(form_tex, form)),
-            (f"c/{form.name}.h", partial(c_header, form)),
-            (f"c/{form.name}.c", partial(c_source, form)),
-        ]
-    here: list[parallel.Job] = [
-        job for form in all_forms if not form.name.startswith("lateral")
-        for job in per_form[form.name]]
-    here += [
-        ("casadi_models.py", partial(casadi_module, all_forms)),
-        ("latex/nonlinear.tex", nonlinear_tex),
-        ("metadata.py", metadata_module),
-        ("latex/assumptions.tex", assumptions_tex),
-        ("latex/derivation.tex", partial(handout_tex, all_forms)),
-        ("MODEL.md", partial(model_card, all_forms, force_model.excluded)),
-    ]
-    there: list[parallel.Job] = [
-        job for form in all_forms if form.name.startswith("lateral")
-        for job in per_form[form.name]]
-    there += [
-        ("latex/perturbation.tex", partial(perturbation_tex, s, steps)),
-        ("expressions.py", partial(expressions_module, all_forms)),
-        ("priming.py", partial(priming_module, prime, unprime)),
-    ]
-    return here, there
+    return {
+        "priming.py": priming_module(prime, unprime),
+    }
 
 
 def files_on_disk(directory: Path) -> dict[str, str]:

@@ -7,6 +7,8 @@ structural zeros of the CasADi matrices.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
@@ -99,11 +101,44 @@ def rigid_body():
 '''
 
 
-def casadi_module(forms: tuple[Form, ...]) -> str:
-    """The text of ``generated/casadi_models.py``."""
-    printer = CasadiPrinter({"fully_qualified_modules": True})
+def _printer() -> CasadiPrinter:
+    return CasadiPrinter({"fully_qualified_modules": True})
+
+
+def form_function(form: Form) -> str:
+    """The builder ``def <form.name>()`` of one form, as :func:`casadi_module` prints it.
+
+    Parameters
+    ----------
+    form : Form
+        The form to print.
+    """
+    return _form_function(form, _printer())
+
+
+def rigid_body_functions() -> str:
+    """The builders of the 6-DOF equations, as :func:`casadi_module` prints them."""
+    return _rigid_body_functions(_printer())
+
+
+def casadi_module(forms: tuple[Form, ...], functions: Mapping[str, str] | None = None,
+                  rigid_body: str | None = None) -> str:
+    """The text of ``generated/casadi_models.py``.
+
+    Parameters
+    ----------
+    forms : tuple of Form
+        Every emitted form, in order.
+    functions : mapping, optional
+        The text of :func:`form_function` by form name, where already printed (by another
+        process, for instance); printed here when omitted.
+    rigid_body : str, optional
+        The text of :func:`rigid_body_functions`, where already printed.
+    """
+    functions = functions if functions is not None else {f.name: form_function(f) for f in forms}
+    rigid_body = rigid_body if rigid_body is not None else rigid_body_functions()
     parameters = "\n".join(f"{INDENT}{f.name!r}: {f.parameters!r}," for f in forms)
-    functions = "\n\n".join(_form_function(f, printer) for f in forms)
+    functions_text = "\n\n".join(functions[f.name] for f in forms)
     states = tuple(q.name for q in NONLINEAR_STATES)
     return f'''"""CasADi functions: the small-perturbation forms and the 6-DOF equations."""
 {banner("smallpert.derivation.emit_casadi")}
@@ -116,6 +151,6 @@ PARAMETERS = {{
 }}
 
 
-{functions}
+{functions_text}
 
-{_rigid_body_functions(printer)}'''
+{rigid_body}'''

@@ -9,6 +9,8 @@ The text is sympy's ``str`` form: numbers, parameter names, ``+ - * / **``, pare
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import sympy as sp
 
 from smallpert.derivation.codegen import banner
@@ -23,12 +25,15 @@ def _matrix(matrix: sp.Matrix) -> str:
     return "(" + rows + ("," if matrix.rows == 1 else "") + ")"
 
 
-def expressions_module(forms: tuple[Form, ...]) -> str:
-    """The text of ``generated/expressions.py``."""
-    entries = []
-    for form in forms:
-        entries.append(
-            f"{INDENT}{form.name!r}: {{\n"
+def form_entry(form: Form) -> str:
+    """The entry of one form in ``FORMS``, as :func:`expressions_module` prints it.
+
+    Parameters
+    ----------
+    form : Form
+        The form to print.
+    """
+    return (f"{INDENT}{form.name!r}: {{\n"
             f"{INDENT * 2}'states': {form.states!r},\n"
             f"{INDENT * 2}'inputs': {form.inputs!r},\n"
             f"{INDENT * 2}'parameters': {form.parameters!r},\n"
@@ -36,11 +41,26 @@ def expressions_module(forms: tuple[Form, ...]) -> str:
             f"{INDENT * 2}'A': {_matrix(form.A)},\n"
             f"{INDENT * 2}'B': {_matrix(form.B)},\n"
             f"{INDENT}}},\n")
+
+
+def expressions_module(forms: tuple[Form, ...],
+                       entries: Mapping[str, str] | None = None) -> str:
+    """The text of ``generated/expressions.py``.
+
+    Parameters
+    ----------
+    forms : tuple of Form
+        Every emitted form, in order.
+    entries : mapping, optional
+        The text of :func:`form_entry` by form name, where already printed (by another
+        process, for instance); printed here when omitted.
+    """
+    entries = entries if entries is not None else {f.name: form_entry(f) for f in forms}
     return f'''"""The derived M, A, B of every form as text (sympy ``str``), entry by entry.
 
 For ``smallpert verify``: parse with the verifier's whitelisted grammar, never with eval.
 """
 {banner("smallpert.derivation.emit_expressions")}
 FORMS: dict[str, dict[str, tuple]] = {{
-{"".join(entries)}}}
+{"".join(entries[f.name] for f in forms)}}}
 '''

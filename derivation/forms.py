@@ -252,17 +252,54 @@ def _lateral(force_model: ForceModel, extended: bool, primed: bool) -> Form:
                 M_, A_, B_, outputs, C)
 
 
-def forms(force_model: ForceModel | None = None) -> tuple[Form, ...]:
-    """Every emitted form, in a fixed order."""
+#: The emitted forms, in the order of :func:`forms`.
+FORM_NAMES = ("longitudinal", "longitudinal_extended", "lateral", "lateral_extended",
+              "lateral_unprimed", "longitudinal_wind", "longitudinal_wind_extended")
+
+
+def shared_derivation(force_model: ForceModel) -> None:
+    """Derive, once per process, what every form is built from.
+
+    The 12-state system normalised and the priming relations (both cached), so that
+    processes forked afterwards (:mod:`smallpert.derivation.parallel`) inherit them.
+
+    Parameters
+    ----------
+    force_model : ForceModel
+        The model to derive.
+    """
+    _normalised_full_cached(force_model)
+    _priming_relations()
+
+
+def forms(force_model: ForceModel | None = None,
+          names: tuple[str, ...] = FORM_NAMES) -> tuple[Form, ...]:
+    """Every emitted form, in a fixed order; or the forms named, in the order given.
+
+    Parameters
+    ----------
+    force_model : ForceModel, optional
+        The model to derive; the default model when omitted.
+    names : tuple of str
+        Names from :data:`FORM_NAMES`.
+    """
     from smallpert.derivation.wind import wind_form  # it builds on this module's Form
 
     force_model = force_model or ForceModel()
-    body = (_longitudinal(force_model, extended=False),
-            _longitudinal(force_model, extended=True))
-    return (
-        *body,
-        _lateral(force_model, extended=False, primed=True),
-        _lateral(force_model, extended=True, primed=True),
-        _lateral(force_model, extended=False, primed=False),
-        *(wind_form(form) for form in body),
-    )
+    unknown = [name for name in names if name not in FORM_NAMES]
+    if unknown:
+        raise ValueError(f"no form named {', '.join(unknown)}: expected one of {FORM_NAMES}")
+    built: dict[str, Form] = {}
+
+    def build(name: str) -> Form:
+        if name not in built:
+            if name.startswith("longitudinal_wind"):
+                built[name] = wind_form(build(name.replace("_wind", "")))
+            elif name.startswith("longitudinal"):
+                built[name] = _longitudinal(force_model, extended=name.endswith("_extended"))
+            else:
+                built[name] = _lateral(force_model, extended="_extended" in name,
+                                       primed=not name.endswith("_unprimed"))
+        return built[name]
+
+    return tuple(build(name) for name in names)

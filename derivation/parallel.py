@@ -1,13 +1,11 @@
-"""Produce named texts in two processes: the derivation's emitters on the two cores.
+"""Run two independent parts of the derivation at once, on two processes.
 
-The emitters of :func:`smallpert.derivation.derive.render` turn sympy expressions into
-text, and each emitter's work is independent of the others'. :func:`texts` runs one share
-of them in a child made by ``os.fork`` (which inherits the derived forms and sympy's caches
-as they are, so nothing symbolic crosses between the processes) while this process runs
-the other share; the child sends back only its texts, pickled through a pipe. Every text is
-a deterministic function of the model, so the result is the same dictionary whichever
-process computed an entry. Where ``os.fork`` is missing, or the child fails for any
-reason, this process computes the child's share itself: an error is then raised here, with
+:func:`both` runs one function in a child made by ``os.fork`` while this process runs the
+other. The child inherits this process as it is, sympy's caches and everything derived so
+far included, so the work both parts share is done once, before; it sends its result back
+pickled through a pipe. The derivation is deterministic, so the result is the same
+whichever process computed it. Where ``os.fork`` is missing, or the child fails for any
+reason, this process runs the child's function itself: an error is then raised here, with
 its ordinary traceback.
 """
 
@@ -16,16 +14,13 @@ from __future__ import annotations
 import os
 import pickle
 import signal
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
+from typing import TypeVar
 
-__all__ = ["Job", "texts"]
+__all__ = ["both"]
 
-#: One emitted file: its name and the function producing its text.
-Job = tuple[str, Callable[[], str]]
-
-
-def _run(jobs: Sequence[Job]) -> dict[str, str]:
-    return {name: produce() for name, produce in jobs}
+Here = TypeVar("Here")
+There = TypeVar("There")
 
 
 def _read_all(descriptor: int) -> bytes:
@@ -35,59 +30,54 @@ def _read_all(descriptor: int) -> bytes:
     return b"".join(chunks)
 
 
-def _child(jobs: Sequence[Job], descriptor: int) -> None:
-    """Run ``jobs``, write their pickled texts to ``descriptor`` and leave without cleanup.
+def _child(there: Callable[[], object], descriptor: int) -> None:
+    """Run ``there``, write its pickled result to ``descriptor`` and leave without cleanup.
 
-    ``os._exit`` skips the parent's ``atexit`` handlers and buffered output, which belong
-    to the parent; any failure is reported by the exit status alone.
+    ``os._exit`` skips the ``atexit`` handlers and the buffered output, which belong to the
+    parent; a failure is reported by the exit status alone (the parent reruns the part).
     """
     status = 1
     try:
-        data = pickle.dumps(_run(jobs), protocol=pickle.HIGHEST_PROTOCOL)
-        view = memoryview(data)
+        view = memoryview(pickle.dumps(there(), protocol=pickle.HIGHEST_PROTOCOL))
         while view:
             view = view[os.write(descriptor, view):]
         status = 0
-    except BaseException:  # noqa: BLE001 - the parent recomputes the share and raises
+    except BaseException:  # noqa: BLE001 - the parent runs the part again and raises
         status = 1
     finally:
         os._exit(status)
 
 
-def texts(here: Sequence[Job], there: Sequence[Job], *, processes: int = 2) -> dict[str, str]:
-    """The texts of every job: ``here`` in this process, ``there`` in a forked child.
+def both(here: Callable[[], Here], there: Callable[[], There], *,
+         processes: int = 2) -> tuple[Here, There]:
+    """``(here(), there())``, with ``there`` run in a forked child when ``processes`` is 2.
 
     Parameters
     ----------
-    here : sequence of (name, function)
-        Jobs run in this process.
-    there : sequence of (name, function)
-        Jobs run in the child when ``processes`` is 2 and ``os.fork`` exists; in this
-        process otherwise, or if the child does not deliver their texts.
+    here : callable
+        Run in this process.
+    there : callable
+        Run in a child process, its result returned pickled; run in this process instead
+        when ``processes`` is 1, where ``os.fork`` does not exist, or if the child does
+        not deliver a result.
     processes : int
-        2 (the default) to use a child process, 1 to run everything here.
-
-    Returns
-    -------
-    dict
-        The text of every job by its name, ``here`` first, then ``there``.
+        2 (the default) to use a child process, 1 to run both functions here, in turn.
 
     Examples
     --------
-    >>> texts([("a", lambda: "x")], [("b", lambda: "y")])
-    {'a': 'x', 'b': 'y'}
+    >>> both(lambda: "here", lambda: sum(range(10)))
+    ('here', 45)
     """
-    if processes < 2 or not there or not hasattr(os, "fork"):
-        return {**_run(here), **_run(there)}
+    if processes < 2 or not hasattr(os, "fork"):
+        return here(), there()
     read_end, write_end = os.pipe()
     pid = os.fork()
-    if pid == 0:  # the child
+    if pid == 0:
         os.close(read_end)
         _child(there, write_end)
     os.close(write_end)
-    received: dict[str, str] | None = None
     try:
-        mine = _run(here)
+        mine = here()
         data = _read_all(read_end)
     except BaseException:
         os.kill(pid, signal.SIGKILL)
@@ -95,8 +85,6 @@ def texts(here: Sequence[Job], there: Sequence[Job], *, processes: int = 2) -> d
     finally:
         os.close(read_end)
         _pid, status = os.waitpid(pid, 0)
-    if os.waitstatus_to_exitcode(status) == 0:
-        received = pickle.loads(data)
-    if received is None or set(received) != {name for name, _ in there}:
-        received = _run(there)
-    return {**mine, **received}
+    if os.waitstatus_to_exitcode(status) == 0 and data:
+        return mine, pickle.loads(data)
+    return mine, there()

@@ -53,7 +53,8 @@ def setting(model: ForceModel | None = None) -> Setting:
     forces, moments = perturbation_forces(
         model, rigid.state, rigid.state_rate,
         {c.name: c for c in controls}, rigid.mass, reference)
-    nonlinear = residuals(rigid).subs(
+    # The forces and moments are symbols: a structural replacement is what subs would do.
+    nonlinear = residuals(rigid).xreplace(
         dict(zip(list(rigid.forces) + list(rigid.moments), list(forces) + list(moments))))
 
     u, v, w, p, q, r, phi, theta, psi, x_E, y_E, h = rigid.state

@@ -1,0 +1,78 @@
+"""The derivation on two processes gives what it gives on one, and survives a lost child.
+
+:func:`smallpert.derivation.parallel.both` runs one part in a forked child; the files of
+``smallpert derive`` must not depend on which process derived what, so the two routes
+(``processes=1``, everything here, and ``processes=2``) are compared byte for byte.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+from smallpert.derivation import parallel
+from smallpert.derivation.derive import render
+from smallpert.derivation.force_model import ForceModel
+
+forking = pytest.mark.skipif(not hasattr(os, "fork"), reason="os.fork is POSIX-only")
+
+
+@forking
+def test_the_second_part_runs_in_another_process():
+    here, there = parallel.both(os.getpid, os.getpid)
+    assert here == os.getpid()
+    assert there != os.getpid()
+
+
+def test_one_process_runs_both_parts_here():
+    assert parallel.both(os.getpid, os.getpid, processes=1) == (os.getpid(), os.getpid())
+
+
+@forking
+def test_a_part_failing_only_in_the_child_is_run_again_here():
+    parent = os.getpid()
+
+    def there() -> str:
+        if os.getpid() != parent:
+            raise RuntimeError("lost in the child")
+        return "computed here"
+
+    assert parallel.both(lambda: 1, there) == (1, "computed here")
+
+
+def test_an_error_of_the_second_part_is_raised_here():
+    def there() -> None:
+        raise ValueError("bad model")
+
+    with pytest.raises(ValueError, match="bad model"):
+        parallel.both(lambda: 1, there)
+
+
+@forking
+def test_an_error_here_leaves_no_child_behind(monkeypatch):
+    children = []
+    fork = os.fork
+
+    def recording_fork() -> int:
+        pid = fork()
+        if pid:
+            children.append(pid)
+        return pid
+
+    monkeypatch.setattr(parallel.os, "fork", recording_fork)
+
+    def here() -> None:
+        raise KeyError("here")
+
+    with pytest.raises(KeyError):
+        parallel.both(here, lambda: 2)
+    assert len(children) == 1
+    with pytest.raises(ChildProcessError):  # killed and reaped: no such child any more
+        os.waitpid(children[0], os.WNOHANG)
+
+
+@forking
+def test_two_processes_render_the_same_files_as_one():
+    model = ForceModel(frozenset({"Mwdot", "Xq"}))
+    assert render(model, processes=2) == render(model, processes=1)
