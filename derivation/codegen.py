@@ -1,11 +1,22 @@
-"""What every emitter shares: the banner, common-subexpression elimination, symbol names."""
+"""What every emitter shares: the banner, common-subexpression elimination, symbol names,
+and sympy's printers with the order of each sum's terms shared between them.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from functools import cache
+from functools import cache, lru_cache
+from typing import Any
 
 import sympy as sp
+from sympy.printing.c import C99CodePrinter as _C99CodePrinter
+from sympy.printing.jscode import JavascriptCodePrinter as _JavascriptCodePrinter
+from sympy.printing.latex import LatexPrinter as _LatexPrinter
+from sympy.printing.numpy import NumPyPrinter as _NumPyPrinter
+from sympy.printing.octave import OctaveCodePrinter as _OctaveCodePrinter
+from sympy.printing.printer import Printer
+from sympy.printing.pycode import PythonCodePrinter as _PythonCodePrinter
+from sympy.printing.str import StrPrinter as _StrPrinter
 
 from smallpert.derivation.names import ALL_QUANTITIES
 
@@ -70,3 +81,72 @@ def latex_names(*matrices: sp.Matrix) -> dict[sp.Symbol, str]:
     """``symbol_names`` for :func:`sympy.latex` covering every symbol in the matrices."""
     symbols = set().union(*(m.free_symbols for m in matrices))
     return {s: latex_name(s.name) for s in sp.ordered(symbols)}
+
+
+class SharedTermOrder(Printer):
+    """Printer mixin: the terms of each sum put in printing order once per process.
+
+    Every entry is printed by seven printers (numpy, CasADi, C, JavaScript, Octave, LaTeX,
+    ``str``) and an extended form repeats the entries of its short form; putting the terms
+    of an ``Add`` in order (:meth:`sympy.Expr.as_ordered_terms`) is about a third of the
+    printing, and the order depends on the expression alone. Printed text is unchanged.
+    """
+
+    def _as_ordered_terms(self, expr: Any, order: str | None = None) -> list[Any]:
+        order = order or self.order
+        if order in ("old", "none"):  # the orders that depend on the printer
+            return list(super()._as_ordered_terms(expr, order=order))
+        return list(_ordered_terms(expr, order))
+
+
+@lru_cache(maxsize=8192)
+def _ordered_terms(expr: sp.Expr, order: str | None) -> tuple[sp.Expr, ...]:
+    return tuple(expr.as_ordered_terms(order=order))
+
+
+class NumPyPrinter(SharedTermOrder, _NumPyPrinter):
+    """sympy's NumPy printer, the order of terms shared (:class:`SharedTermOrder`)."""
+
+
+class PythonCodePrinter(SharedTermOrder, _PythonCodePrinter):
+    """sympy's Python printer, the order of terms shared (:class:`SharedTermOrder`)."""
+
+
+class C99CodePrinter(SharedTermOrder, _C99CodePrinter):
+    """sympy's C99 printer, the order of terms shared (:class:`SharedTermOrder`)."""
+
+
+class _JavascriptPrinter(SharedTermOrder, _JavascriptCodePrinter):
+    pass
+
+
+class _OctavePrinter(SharedTermOrder, _OctaveCodePrinter):
+    pass
+
+
+class _Latex(SharedTermOrder, _LatexPrinter):
+    pass
+
+
+class _Str(SharedTermOrder, _StrPrinter):
+    pass
+
+
+def jscode(expr: Any, assign_to: Any = None, **settings: Any) -> str:
+    """:func:`sympy.jscode`, the order of terms shared (:class:`SharedTermOrder`)."""
+    return str(_JavascriptPrinter(settings).doprint(expr, assign_to))
+
+
+def octave_code(expr: Any, assign_to: Any = None, **settings: Any) -> str:
+    """:func:`sympy.octave_code`, the order of terms shared (:class:`SharedTermOrder`)."""
+    return str(_OctavePrinter(settings).doprint(expr, assign_to))
+
+
+def latex(expr: Any, **settings: Any) -> str:
+    """:func:`sympy.latex`, the order of terms shared (:class:`SharedTermOrder`)."""
+    return str(_Latex(settings).doprint(expr))
+
+
+def sstr(expr: Any, **settings: Any) -> str:
+    """:func:`sympy.sstr`, the order of terms shared (:class:`SharedTermOrder`)."""
+    return str(_Str(settings).doprint(expr))

@@ -18,9 +18,7 @@ expressions as the numpy module; it needs ``<math.h>`` (libm) and nothing else.
 
 from __future__ import annotations
 
-from sympy.printing.c import C99CodePrinter
-
-from smallpert.derivation.codegen import banner, eliminate_common, nonzero_entries
+from smallpert.derivation.codegen import C99CodePrinter, banner, eliminate_common, nonzero_entries
 from smallpert.derivation.forms import Form
 from smallpert.derivation.names import quantity
 

@@ -10,9 +10,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import sympy as sp
-from sympy.printing.pycode import PythonCodePrinter
 
-from smallpert.derivation.codegen import banner, eliminate_common, nonzero_entries
+from smallpert.derivation.codegen import (
+    PythonCodePrinter,
+    banner,
+    eliminate_common,
+    nonzero_entries,
+)
 from smallpert.derivation.forms import Form
 from smallpert.derivation.names import FORCES, MASS_PROPERTIES, MOMENTS, NONLINEAR_STATES
 from smallpert.derivation.rigid_body import nonlinear_implicit

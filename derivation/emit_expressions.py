@@ -13,14 +13,14 @@ from collections.abc import Mapping
 
 import sympy as sp
 
-from smallpert.derivation.codegen import banner
+from smallpert.derivation.codegen import banner, sstr
 from smallpert.derivation.forms import Form
 
 INDENT = "    "
 
 
 def _matrix(matrix: sp.Matrix) -> str:
-    rows = ", ".join("(" + ", ".join(repr(sp.sstr(matrix[i, j])) for j in range(matrix.cols))
+    rows = ", ".join("(" + ", ".join(repr(sstr(matrix[i, j])) for j in range(matrix.cols))
                      + ("," if matrix.cols == 1 else "") + ")" for i in range(matrix.rows))
     return "(" + rows + ("," if matrix.rows == 1 else "") + ")"
 

@@ -14,7 +14,7 @@ import json
 
 import sympy as sp
 
-from smallpert.derivation.codegen import banner, eliminate_common, nonzero_entries
+from smallpert.derivation.codegen import banner, eliminate_common, jscode, nonzero_entries
 from smallpert.derivation.forms import Form
 
 INDENT = "  "
@@ -30,9 +30,9 @@ def _body(blocks: list[tuple[str, sp.Matrix]], used: tuple[str, ...]) -> list[st
     entries = [(label, i, j, e) for label, m in blocks for i, j, e in nonzero_entries(m)]
     replacements, reduced = eliminate_common([e for *_, e in entries])
     lines = [f"{INDENT * 2}const {p} = p.{p};" for p in used]
-    lines += [f"{INDENT * 2}const {sp.jscode(e, assign_to=t)}" for t, e in replacements]
+    lines += [f"{INDENT * 2}const {jscode(e, assign_to=t)}" for t, e in replacements]
     lines += [_zeros(label, m.rows, m.cols) for label, m in blocks]
-    lines += [f"{INDENT * 2}{label}[{i}][{j}] = {sp.jscode(e)};"
+    lines += [f"{INDENT * 2}{label}[{i}][{j}] = {jscode(e)};"
               for (label, i, j, _), e in zip(entries, reduced)]
     return lines
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from smallpert.derivation import model
-from smallpert.derivation.codegen import banner, latex_names
+from smallpert.derivation.codegen import banner, latex, latex_names
 from smallpert.derivation.forms import Form
 from smallpert.derivation.perturbation import (
     ExpansionSteps,
@@ -41,8 +41,8 @@ def _equation_rows(lhs: sp.Matrix, rhs: sp.Matrix, names: dict) -> str:
     for title, left, right in zip(ROW_TITLES, lhs, rhs):
         if left == 0 and right == 0:
             continue
-        rows.append(f"  % {title}\n  {sp.latex(left, symbol_names=names)} &= "
-                    f"{sp.latex(right, symbol_names=names)}")
+        rows.append(f"  % {title}\n  {latex(left, symbol_names=names)} &= "
+                    f"{latex(right, symbol_names=names)}")
     return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}\n"
 
 
@@ -67,12 +67,12 @@ def perturbation_tex(setting: Setting, steps: ExpansionSteps) -> str:
     names = latex_names(steps.zeroth_order, steps.first_order, steps.linear, dx, dxdot, du)
     names[steps.epsilon] = r"\varepsilon"
     reference = ", ".join(
-        f"{sp.latex(k, symbol_names=latex_names(sp.Matrix([k])))} = "
-        f"{sp.latex(v, symbol_names=latex_names(sp.Matrix([v])))}"
+        f"{latex(k, symbol_names=latex_names(sp.Matrix([k])))} = "
+        f"{latex(v, symbol_names=latex_names(sp.Matrix([v])))}"
         for k, v in setting.reference_state.items() if k != v)
 
     def tex(expression: sp.Expr) -> str:
-        return sp.latex(expression, symbol_names=names | latex_names(sp.Matrix([expression])))
+        return latex(expression, symbol_names=names | latex_names(sp.Matrix([expression])))
 
     # One aligned row per trim quantity that is not zero, and the zero ones in one row, so
     # that the solution is typeset at the size of the text rather than as one long line.
@@ -110,7 +110,7 @@ def form_tex(form: Form) -> str:
     names |= latex_names(rates)
 
     def tex(m: sp.Matrix) -> str:
-        return sp.latex(m, symbol_names=names, mat_delim="[")
+        return latex(m, symbol_names=names, mat_delim="[")
 
     return (_header("smallpert.derivation.forms", form.title)
             + "\\begin{equation}\n"

@@ -8,9 +8,8 @@ conditions or uncertain derivatives, and M, A, B then have shape ``(..., n, n)``
 from __future__ import annotations
 
 import sympy as sp
-from sympy.printing.numpy import NumPyPrinter
 
-from smallpert.derivation.codegen import banner, eliminate_common, nonzero_entries
+from smallpert.derivation.codegen import NumPyPrinter, banner, eliminate_common, nonzero_entries
 from smallpert.derivation.forms import Form
 from smallpert.derivation.names import quantity
 

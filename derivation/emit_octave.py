@@ -7,9 +7,7 @@ Octave printer from the same common-subexpression-eliminated expressions as the 
 
 from __future__ import annotations
 
-import sympy as sp
-
-from smallpert.derivation.codegen import banner, eliminate_common, nonzero_entries
+from smallpert.derivation.codegen import banner, eliminate_common, nonzero_entries, octave_code
 from smallpert.derivation.forms import Form
 
 INDENT = "  "
@@ -22,10 +20,10 @@ def octave_function(form: Form) -> str:
     replacements, reduced = eliminate_common([e for *_, e in entries])
     n, k = len(form.states), len(form.inputs)
     lines = [f"{INDENT}{p} = p.{p};" for p in form.parameters]
-    lines += [f"{INDENT}{sp.octave_code(e, assign_to=t)}" for t, e in replacements]
+    lines += [f"{INDENT}{octave_code(e, assign_to=t)}" for t, e in replacements]
     lines += [f"{INDENT}M = zeros({n}, {n});", f"{INDENT}A = zeros({n}, {n});",
               f"{INDENT}B = zeros({n}, {k});"]
-    lines += [f"{INDENT}{label}({i + 1}, {j + 1}) = {sp.octave_code(e)};"
+    lines += [f"{INDENT}{label}({i + 1}, {j + 1}) = {octave_code(e)};"
               for (label, i, j, _), e in zip(entries, reduced)]
     name = f"{form.name}_matrices"
     return (

@@ -112,3 +112,32 @@ def test_a_product_of_perturbations_is_refused():
     quadratic[0] += dx[0] * dx[1]
     with pytest.raises(ValueError, match="not linear"):
         matrices_from_linear(setting, quadratic)
+
+
+def test_printers_sharing_the_order_of_terms_print_what_sympys_print():
+    # Each entry printed twice by the printers of codegen (the second time from the shared
+    # order) and once by sympy's own: the same text, in every language the emitters write.
+    from sympy.printing.c import C99CodePrinter
+    from sympy.printing.numpy import NumPyPrinter
+    from sympy.printing.pycode import PythonCodePrinter
+
+    from smallpert.derivation import codegen
+
+    settings = {"fully_qualified_modules": True}
+    pairs = [
+        (codegen.sstr, sp.sstr),
+        (codegen.latex, sp.latex),
+        (codegen.jscode, sp.jscode),
+        (codegen.octave_code, sp.octave_code),
+        (codegen.C99CodePrinter().doprint, C99CodePrinter().doprint),
+        (codegen.NumPyPrinter(settings).doprint, NumPyPrinter(settings).doprint),
+        (codegen.PythonCodePrinter(settings).doprint, PythonCodePrinter(settings).doprint),
+    ]
+    sums = 0
+    for form in forms_module.forms(ForceModel(frozenset({"Mwdot"}))):
+        for matrix in (form.M, form.A, form.B, form.C):
+            for entry in (e for e in matrix if e != 0):
+                sums += entry.is_Add
+                for ours, theirs in pairs:
+                    assert ours(entry) == ours(entry) == theirs(entry), entry
+    assert sums > 50  # sums of several terms, the case the shared order is for
