@@ -46,9 +46,10 @@ IGNORED_PARTS = ("__pycache__",)
 
 
 #: The forms derived and emitted by the forked child of :func:`render`; this process takes
-#: the others. Two shares of about equal time: the primed lateral forms cost an elimination,
-#: the wind forms a change of variables, and their emitters print the longest expressions.
-CHILD_FORMS = ("lateral", "lateral_extended", "longitudinal_wind_extended")
+#: the others and the files of no one form. Two shares of about equal time: bringing the
+#: wind forms' entries to lowest terms is the costliest step of the derivation, and the
+#: extended wind form shares most of its entries with the short one, so both are here.
+CHILD_FORMS = ("longitudinal_wind", "longitudinal_wind_extended")
 
 
 def render(force_model: ForceModel | None = None, *, processes: int = 2) -> dict[str, str]:
@@ -73,7 +74,7 @@ def render(force_model: ForceModel | None = None, *, processes: int = 2) -> dict
     mine = tuple(name for name in FORM_NAMES if name not in CHILD_FORMS)
     here, there = parallel.both(
         lambda: _share(force_model, mine, lambda: _own_files(s, steps)),
-        lambda: _share(force_model, CHILD_FORMS, _child_files),
+        lambda: _share(force_model, CHILD_FORMS, dict),
         processes=processes)
     built, files, functions, entries = ({**a, **b} for a, b in zip(here, there))
     all_forms = tuple(built[name] for name in FORM_NAMES)
@@ -111,19 +112,14 @@ def _share(force_model: ForceModel, names: tuple[str, ...],
 
 
 def _own_files(s: Setting, steps: ExpansionSteps) -> dict[str, str]:
+    prime, unprime, _symbols = priming_relations()
     return {
+        "priming.py": priming_module(prime, unprime),
         _RIGID_BODY: rigid_body_functions(),
         "latex/perturbation.tex": perturbation_tex(s, steps),
         "latex/nonlinear.tex": nonlinear_tex(),
         "metadata.py": metadata_module(),
         "latex/assumptions.tex": assumptions_tex(),
-    }
-
-
-def _child_files() -> dict[str, str]:
-    prime, unprime, _symbols = priming_relations()
-    return {
-        "priming.py": priming_module(prime, unprime),
     }
 
 

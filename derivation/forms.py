@@ -258,10 +258,10 @@ FORM_NAMES = ("longitudinal", "longitudinal_extended", "lateral", "lateral_exten
 
 
 def shared_derivation(force_model: ForceModel) -> None:
-    """Derive, once per process, what every form is built from.
+    """Derive, once per process, what every form is built from: the normalised 12-state system.
 
-    The 12-state system normalised and the priming relations (both cached), so that
-    processes forked afterwards (:mod:`smallpert.derivation.parallel`) inherit them.
+    It is cached, so that processes forked afterwards
+    (:mod:`smallpert.derivation.parallel`) inherit it.
 
     Parameters
     ----------
@@ -269,7 +269,6 @@ def shared_derivation(force_model: ForceModel) -> None:
         The model to derive.
     """
     _normalised_full_cached(force_model)
-    _priming_relations()
 
 
 def forms(force_model: ForceModel | None = None,

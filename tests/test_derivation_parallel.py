@@ -76,3 +76,20 @@ def test_an_error_here_leaves_no_child_behind(monkeypatch):
 def test_two_processes_render_the_same_files_as_one():
     model = ForceModel(frozenset({"Mwdot", "Xq"}))
     assert render(model, processes=2) == render(model, processes=1)
+
+
+def test_without_fork_both_parts_run_here_in_turn(monkeypatch):
+    # A platform without os.fork (Windows): the child's part is run in this process.
+    monkeypatch.delattr(parallel.os, "fork", raising=False)
+    order = []
+    here = parallel.both(lambda: order.append("here") or os.getpid(),
+                         lambda: order.append("there") or os.getpid())
+    assert here == (os.getpid(), os.getpid())
+    assert order == ["here", "there"]
+
+
+def test_without_fork_render_gives_the_files_of_two_processes(monkeypatch):
+    model = ForceModel(frozenset({"Mwdot", "Xq"}))
+    forked = render(model, processes=2)
+    monkeypatch.delattr(parallel.os, "fork", raising=False)
+    assert render(model, processes=2) == forked
