@@ -148,6 +148,60 @@ def first_order_term(expression: sp.Expr, epsilon: sp.Symbol) -> sp.Expr:
     return dual(expression)[1]
 
 
+def solve_trim(equations: list[sp.Expr], unknowns: list[sp.Symbol]) -> dict[sp.Symbol, sp.Expr]:
+    """The unique solution of the zeroth-order (trim) equations, in the order of ``unknowns``.
+
+    Each trim equation holds one reference force or rate, with coefficient ±1 (X0 = m·g·sin θ0,
+    ẋ_E0 = U0·cos θ0 + W0·sin θ0, ...): each is then solved for its unknown directly, as
+    :func:`sympy.solve` solves it (the tests compare the two), at a small part of the cost.
+    Equations of another shape are given to :func:`sympy.solve`.
+
+    Parameters
+    ----------
+    equations : list of sympy.Expr
+        The expanded equations, each read ``= 0``.
+    unknowns : list of sympy.Symbol
+        The quantities they determine.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> X0, m, g, t = sp.symbols("X0 m g theta0")
+    >>> solve_trim([-X0 + g * m * sp.sin(t), sp.Integer(0)], [X0])
+    {X0: g*m*sin(theta0)}
+    """
+    trim = _solve_one_by_one(equations, unknowns)
+    if trim is not None:
+        return trim
+    solution = sp.solve(equations, unknowns, dict=True)
+    if len(solution) != 1:
+        raise ValueError("the zeroth-order (trim) equations do not have a unique solution")
+    return {k: solution[0][k] for k in unknowns}
+
+
+def _solve_one_by_one(equations: list[sp.Expr], unknowns: list[sp.Symbol]
+                      ) -> dict[sp.Symbol, sp.Expr] | None:
+    """Each equation solved for the one unknown it holds; None if they are of another shape."""
+    trim: dict[sp.Symbol, sp.Expr] = {}
+    for equation in equations:
+        held = [k for k in unknowns if equation.has(k)]
+        if not held:
+            if equation != 0:
+                return None  # inconsistent, or of another shape: sympy.solve decides
+            continue
+        if len(held) > 1 or held[0] in trim:
+            return None
+        (unknown,) = held
+        coefficient = equation.coeff(unknown)
+        rest = sp.expand(equation - coefficient * unknown)
+        if coefficient not in (1, -1) or rest.has(unknown):
+            return None
+        trim[unknown] = sp.expand(-rest / coefficient)
+    if len(trim) != len(unknowns):
+        return None
+    return {k: trim[k] for k in unknowns}
+
+
 def expand_first_order(s: Setting) -> ExpansionSteps:
     """Route (a): substitute x = x0 + ε·Δx and keep the terms of first order in ε.
 
@@ -168,10 +222,7 @@ def expand_first_order(s: Setting) -> ExpansionSteps:
 
     zeroth = substituted.xreplace({eps: sp.Integer(0)}).applyfunc(sp.expand)
     unknowns = [s.reference[n] for n in REFERENCE_FORCE_NAMES + REFERENCE_RATE_NAMES]
-    solution = sp.solve(list(zeroth), unknowns, dict=True)
-    if len(solution) != 1:
-        raise ValueError("the zeroth-order (trim) equations do not have a unique solution")
-    trim = {k: solution[0][k] for k in unknowns}
+    trim = solve_trim(list(zeroth), unknowns)
 
     first = substituted.applyfunc(lambda e: sp.expand(first_order_term(e, eps)))
     # The trim unknowns are symbols: replacing them structurally is what subs would do.

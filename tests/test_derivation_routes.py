@@ -141,3 +141,28 @@ def test_printers_sharing_the_order_of_terms_print_what_sympys_print():
                 for ours, theirs in pairs:
                     assert ours(entry) == ours(entry) == theirs(entry), entry
     assert sums > 50  # sums of several terms, the case the shared order is for
+
+
+@pytest.mark.parametrize("force_model", MODELS, ids=["default", "without Mwdot and Xq"])
+def test_trim_solution_equals_sympys_solve(force_model):
+    from smallpert.derivation.perturbation import REFERENCE_FORCE_NAMES, REFERENCE_RATE_NAMES
+
+    setting, steps = expansion(force_model)
+    unknowns = [setting.reference[n] for n in REFERENCE_FORCE_NAMES + REFERENCE_RATE_NAMES]
+    (solution,) = sp.solve(list(steps.zeroth_order), unknowns, dict=True)
+    assert list(steps.trim_solution) == unknowns
+    assert steps.trim_solution == {k: solution[k] for k in unknowns}
+
+
+def test_trim_equations_of_another_shape_go_to_sympys_solve():
+    from smallpert.derivation.perturbation import solve_trim
+
+    x, y, a = sp.symbols("x y a")
+    coupled = [x + y - a, x - y]  # each unknown in two equations
+    assert solve_trim(coupled, [x, y]) == {x: a / 2, y: a / 2}
+    assert solve_trim([2 * x - a], [x]) == {x: a / 2}  # a coefficient other than ±1
+    free = [x - a, a - 1, sp.Integer(0)]  # an equation without an unknown that is not 0
+    (solution,) = sp.solve(free, [x], dict=True)
+    assert solve_trim(free, [x]) == {x: solution[x]}
+    with pytest.raises(ValueError, match="unique solution"):
+        solve_trim([x - a, x - 2 * a], [x])
