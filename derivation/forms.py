@@ -87,6 +87,12 @@ def _expand_cancel(expression: sp.Expr) -> sp.Expr:
     return sp.expand(sp.cancel(expression))
 
 
+@lru_cache(maxsize=4096)
+def lowest_terms(expression: sp.Expr) -> sp.Expr:
+    """``expression`` in lowest terms (:func:`sympy.cancel`), once per distinct expression."""
+    return sp.cancel(expression)
+
+
 def _normalised_full(force_model: ForceModel) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
     """The 12-state system with each dynamic row divided by its mass or inertia."""
     return tuple(m.copy() for m in _normalised_full_cached(force_model))
@@ -150,8 +156,9 @@ def output_rows(states: tuple[str, ...]) -> tuple[tuple[str, ...], sp.Matrix]:
     The derived outputs are the exact linearisations about the reference velocity
     (U0, 0, W0) of α = atan2(w, u), γ = θ − α (wings level, no sideslip) and
     V = √(u² + v² + w²): Δα = (U0·Δw − W0·Δu)/V0², ΔV = (U0·Δu + W0·Δw)/V0.
-    The rows depend on the states alone: derived once per tuple of states (the forms of
-    several force models share them), each caller given its own matrix.
+    The rows depend on the states alone: each entry is derived once per output and state
+    (the forms of several force models, and a set and its extended set, share them), each
+    caller given its own matrix.
     """
     names, C = _output_rows(states)
     return names, C.copy()
@@ -163,19 +170,21 @@ def _output_rows(states: tuple[str, ...]) -> tuple[tuple[str, ...], sp.Matrix]:
             for i in range(len(states))]
     names = list(states)
     if "w" in states:
-        u, w, theta = (_sym(n) for n in ("u", "w", "theta"))
-        U0, W0 = _sym("U0"), _sym("W0")
-        alpha = sp.atan2(w, u)
-        exact = {"alpha": alpha, "gamma": theta - alpha, "V": sp.sqrt(u**2 + w**2)}
-        at_reference = {u: U0, w: W0}
         for output in (q.name for q in OUTPUTS):
-            # The partial derivatives are rational in U0, W0 and √(U0² + W0²): cancel
-            # brings them to lowest terms (the test compares it with sympy.simplify).
-            row = [sp.cancel(sp.diff(exact[output], _sym(s)).subs(at_reference))
-                   for s in states]
-            rows.append(row)
+            rows.append([_output_entry(output, s) for s in states])
             names.append(output)
     return tuple(names), sp.Matrix(rows)
+
+
+@lru_cache(maxsize=64)
+def _output_entry(output: str, state: str) -> sp.Expr:
+    """∂(output)/∂(state) at the reference; once per pair (the extended set repeats the short)."""
+    u, w, theta = (_sym(n) for n in ("u", "w", "theta"))
+    alpha = sp.atan2(w, u)
+    exact = {"alpha": alpha, "gamma": theta - alpha, "V": sp.sqrt(u**2 + w**2)}
+    # The partial derivatives are rational in U0, W0 and √(U0² + W0²): cancel brings them
+    # to lowest terms (the test compares it with sympy.simplify).
+    return lowest_terms(sp.diff(exact[output], _sym(state)).subs({u: _sym("U0"), w: _sym("W0")}))
 
 
 def _lateral_unprimed(force_model: ForceModel, extended: bool) -> tuple[sp.Matrix, ...]:

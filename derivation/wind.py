@@ -25,7 +25,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from smallpert.derivation.forms import Form, expand_cancel
+from smallpert.derivation.forms import Form, expand_cancel, lowest_terms
 
 __all__ = ["WIND_STATES", "body_from_wind", "wind_form"]
 
@@ -122,7 +122,7 @@ def wind_form(body: Form) -> Form:
     body_outputs = body.C * P
     rows = [list(sp.eye(len(states)).row(k)) for k in range(len(states))]
     for name in _EXTRA_OUTPUTS:
-        rows.append([sp.cancel(e) for e in body_outputs.row(body.outputs.index(name))])
+        rows.append([lowest_terms(e) for e in body_outputs.row(body.outputs.index(name))])
     name = body.name.replace("longitudinal", "longitudinal_wind")
     title = body.title.replace("body axes", "flight-path (wind) axes, states V and alpha")
     return Form(name, title, states, body.inputs, body.parameters, M_, A_, B_,
