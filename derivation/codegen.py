@@ -88,8 +88,9 @@ class SharedTermOrder(Printer):
 
     Every entry is printed by seven printers (numpy, CasADi, C, JavaScript, Octave, LaTeX,
     ``str``) and an extended form repeats the entries of its short form; putting the terms
-    of an ``Add`` in order (:meth:`sympy.Expr.as_ordered_terms`) is about a third of the
-    printing, and the order depends on the expression alone. Printed text is unchanged.
+    of an ``Add`` in order (:meth:`sympy.Expr.as_ordered_terms`) was a quarter to a third
+    of the printing, and the order depends on the expression alone. The text is unchanged
+    (the tests compare it with sympy's own printers').
     """
 
     def _as_ordered_terms(self, expr: Any, order: str | None = None) -> list[Any]:
