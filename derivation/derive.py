@@ -10,11 +10,13 @@ on disk, including the set of files (:func:`differences`, :func:`state`).
 from __future__ import annotations
 
 import difflib
+from collections.abc import Callable
 from pathlib import Path
 
+from smallpert.derivation import parallel
 from smallpert.derivation.emit_c import c_header, c_source
-from smallpert.derivation.emit_casadi import casadi_module
-from smallpert.derivation.emit_expressions import expressions_module
+from smallpert.derivation.emit_casadi import casadi_module, form_function, rigid_body_functions
+from smallpert.derivation.emit_expressions import expressions_module, form_entry
 from smallpert.derivation.emit_js import js_module
 from smallpert.derivation.emit_latex import (
     assumptions_tex,
@@ -28,8 +30,14 @@ from smallpert.derivation.emit_model_card import model_card
 from smallpert.derivation.emit_numpy import numpy_module, package_init, priming_module
 from smallpert.derivation.emit_octave import octave_function
 from smallpert.derivation.force_model import ForceModel
-from smallpert.derivation.forms import forms, priming_relations
-from smallpert.derivation.perturbation import expansion
+from smallpert.derivation.forms import (
+    FORM_NAMES,
+    Form,
+    forms,
+    priming_relations,
+    shared_derivation,
+)
+from smallpert.derivation.perturbation import ExpansionSteps, Setting, expansion
 
 #: The generated/ folder beside this derivation (of a source checkout, or of an installed copy).
 GENERATED = Path(__file__).resolve().parent.parent / "generated"
@@ -37,32 +45,82 @@ FIX_COMMAND = "smallpert derive"
 IGNORED_PARTS = ("__pycache__",)
 
 
-def render(force_model: ForceModel | None = None) -> dict[str, str]:
-    """Every generated file, keyed by its path relative to generated/ (POSIX form)."""
+#: The forms derived and emitted by the forked child of :func:`render`; this process takes
+#: the others and the files of no one form. Two shares of about equal time: bringing the
+#: wind forms' entries to lowest terms is the costliest step of the derivation, and the
+#: extended wind form shares most of its entries with the short one, so both are here.
+CHILD_FORMS = ("longitudinal_wind", "longitudinal_wind_extended")
+
+
+def render(force_model: ForceModel | None = None, *, processes: int = 2) -> dict[str, str]:
+    """Every generated file, keyed by its path relative to generated/ (POSIX form).
+
+    The expansion and the 12-state system, which every form needs, are derived first; the
+    forms and their emitters then run in two processes (:func:`parallel.both`), the
+    forms of :data:`CHILD_FORMS` in the child, and the files that gather every form are
+    assembled from the pieces of both.
+
+    Parameters
+    ----------
+    force_model : ForceModel, optional
+        The model to derive; the default model when omitted.
+    processes : int
+        2 (the default) to use two processes, 1 to do everything in this one. The files
+        are the same either way.
+    """
     force_model = force_model or ForceModel()
-    all_forms = forms(force_model)
-    prime, unprime, _symbols = priming_relations()
     s, steps = expansion(force_model)
+    shared_derivation(force_model)
+    mine = tuple(name for name in FORM_NAMES if name not in CHILD_FORMS)
+    here, there = parallel.both(
+        lambda: _share(force_model, mine, lambda: _own_files(s, steps)),
+        lambda: _share(force_model, CHILD_FORMS, dict),
+        processes=processes)
+    built, files, functions, entries = ({**a, **b} for a, b in zip(here, there))
+    all_forms = tuple(built[name] for name in FORM_NAMES)
+    files["expressions.py"] = expressions_module(all_forms, entries)
+    files["casadi_models.py"] = casadi_module(
+        all_forms, functions, rigid_body=files.pop(_RIGID_BODY))
+    files["latex/derivation.tex"] = handout_tex(all_forms)
+    files["MODEL.md"] = model_card(all_forms, force_model.excluded)
+    modules = tuple(sorted(name[:-3] for name in files if name.endswith(".py")))
+    files["__init__.py"] = package_init(modules)
+    return dict(sorted(files.items()))
+
+
+# Not a file: the CasADi builders of the 6-DOF equations, a piece of casadi_models.py.
+_RIGID_BODY = "casadi rigid body"
+Share = tuple[dict[str, Form], dict[str, str], dict[str, str], dict[str, str]]
+
+
+def _share(force_model: ForceModel, names: tuple[str, ...],
+           other_files: Callable[[], dict[str, str]]) -> Share:
+    """The forms named, their files, their CasADi and expressions pieces, other files."""
+    built = forms(force_model, names)
     files: dict[str, str] = {}
-    for form in all_forms:
+    for form in built:
         files[f"{form.name}.py"] = numpy_module(form)
         files[f"octave/{form.name}_matrices.m"] = octave_function(form)
         files[f"js/{form.name}.js"] = js_module(form)
         files[f"latex/{form.name}.tex"] = form_tex(form)
         files[f"c/{form.name}.h"] = c_header(form)
         files[f"c/{form.name}.c"] = c_source(form)
-    files["priming.py"] = priming_module(prime, unprime)
-    files["metadata.py"] = metadata_module()
-    files["expressions.py"] = expressions_module(all_forms)
-    files["casadi_models.py"] = casadi_module(all_forms)
-    files["latex/assumptions.tex"] = assumptions_tex()
-    files["latex/nonlinear.tex"] = nonlinear_tex()
-    files["latex/perturbation.tex"] = perturbation_tex(s, steps)
-    files["latex/derivation.tex"] = handout_tex(all_forms)
-    files["MODEL.md"] = model_card(all_forms, force_model.excluded)
-    modules = tuple(sorted(name[:-3] for name in files if name.endswith(".py")))
-    files["__init__.py"] = package_init(modules)
-    return dict(sorted(files.items()))
+    files.update(other_files())
+    return ({form.name: form for form in built}, files,
+            {form.name: form_function(form) for form in built},
+            {form.name: form_entry(form) for form in built})
+
+
+def _own_files(s: Setting, steps: ExpansionSteps) -> dict[str, str]:
+    prime, unprime, _symbols = priming_relations()
+    return {
+        "priming.py": priming_module(prime, unprime),
+        _RIGID_BODY: rigid_body_functions(),
+        "latex/perturbation.tex": perturbation_tex(s, steps),
+        "latex/nonlinear.tex": nonlinear_tex(),
+        "metadata.py": metadata_module(),
+        "latex/assumptions.tex": assumptions_tex(),
+    }
 
 
 def files_on_disk(directory: Path) -> dict[str, str]:

@@ -72,6 +72,27 @@ def _sym(name: str) -> sp.Symbol:
     return sp.Symbol(name, real=True)
 
 
+def expand_cancel(matrix: sp.Matrix) -> sp.Matrix:
+    """Each entry of ``matrix`` in lowest terms (:func:`sympy.cancel`), then expanded.
+
+    The forms share many entries (an extended form contains its short form; the primed
+    and wind forms are built from the same blocks): each distinct expression is brought
+    to lowest terms once per process, and every matrix gets the same result for it.
+    """
+    return matrix.applyfunc(_expand_cancel)
+
+
+@lru_cache(maxsize=4096)
+def _expand_cancel(expression: sp.Expr) -> sp.Expr:
+    return sp.expand(sp.cancel(expression))
+
+
+@lru_cache(maxsize=4096)
+def lowest_terms(expression: sp.Expr) -> sp.Expr:
+    """``expression`` in lowest terms (:func:`sympy.cancel`), once per distinct expression."""
+    return sp.cancel(expression)
+
+
 def _normalised_full(force_model: ForceModel) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
     """The 12-state system with each dynamic row divided by its mass or inertia."""
     return tuple(m.copy() for m in _normalised_full_cached(force_model))
@@ -135,8 +156,9 @@ def output_rows(states: tuple[str, ...]) -> tuple[tuple[str, ...], sp.Matrix]:
     The derived outputs are the exact linearisations about the reference velocity
     (U0, 0, W0) of α = atan2(w, u), γ = θ − α (wings level, no sideslip) and
     V = √(u² + v² + w²): Δα = (U0·Δw − W0·Δu)/V0², ΔV = (U0·Δu + W0·Δw)/V0.
-    The rows depend on the states alone: derived once per tuple of states (the forms of
-    several force models share them), each caller given its own matrix.
+    The rows depend on the states alone: each entry is derived once per output and state
+    (the forms of several force models, and a set and its extended set, share them), each
+    caller given its own matrix.
     """
     names, C = _output_rows(states)
     return names, C.copy()
@@ -148,17 +170,21 @@ def _output_rows(states: tuple[str, ...]) -> tuple[tuple[str, ...], sp.Matrix]:
             for i in range(len(states))]
     names = list(states)
     if "w" in states:
-        u, w, theta = (_sym(n) for n in ("u", "w", "theta"))
-        U0, W0 = _sym("U0"), _sym("W0")
-        alpha = sp.atan2(w, u)
-        exact = {"alpha": alpha, "gamma": theta - alpha, "V": sp.sqrt(u**2 + w**2)}
-        at_reference = {u: U0, w: W0}
         for output in (q.name for q in OUTPUTS):
-            row = [sp.simplify(sp.diff(exact[output], _sym(s)).subs(at_reference))
-                   for s in states]
-            rows.append(row)
+            rows.append([_output_entry(output, s) for s in states])
             names.append(output)
     return tuple(names), sp.Matrix(rows)
+
+
+@lru_cache(maxsize=64)
+def _output_entry(output: str, state: str) -> sp.Expr:
+    """∂(output)/∂(state) at the reference; once per pair (the extended set repeats the short)."""
+    u, w, theta = (_sym(n) for n in ("u", "w", "theta"))
+    alpha = sp.atan2(w, u)
+    exact = {"alpha": alpha, "gamma": theta - alpha, "V": sp.sqrt(u**2 + w**2)}
+    # The partial derivatives are rational in U0, W0 and √(U0² + W0²): cancel brings them
+    # to lowest terms (the test compares it with sympy.simplify).
+    return lowest_terms(sp.diff(exact[output], _sym(state)).subs({u: _sym("U0"), w: _sym("W0")}))
 
 
 def _lateral_unprimed(force_model: ForceModel, extended: bool) -> tuple[sp.Matrix, ...]:
@@ -183,6 +209,12 @@ def priming_relations() -> tuple[sp.Matrix, sp.Matrix, dict[str, sp.Symbol]]:
     Returns ``(prime, unprime, symbols)``: 2×1 matrices giving (L', N') in terms of generic
     unprimed (L, N) and the inverse, with the inertia symbols used.
     """
+    prime, unprime, symbols = _priming_relations()
+    return prime.copy(), unprime.copy(), dict(symbols)
+
+
+@lru_cache(maxsize=1)
+def _priming_relations() -> tuple[sp.Matrix, sp.Matrix, dict[str, sp.Symbol]]:
     Ix, Iz, Ixz = (_sym(n) for n in LATERAL_INERTIAS)
     L, N, Lp, Np = (_sym(n) for n in ("L", "N", "L_primed", "N_primed"))
     # Rows p and r of the unprimed lateral M, from the rigid-body equations divided by Ix, Iz.
@@ -215,8 +247,8 @@ def _lateral(force_model: ForceModel, extended: bool, primed: bool) -> Form:
             pairs[_sym(f"L{variable}_unprimed")] = unprime[0].xreplace(relation)
             pairs[_sym(f"N{variable}_unprimed")] = unprime[1].xreplace(relation)
         excluded = {_sym(n): sp.Integer(0) for n in force_model.excluded}
-        M_, A_, B_ = (m.xreplace(pairs).xreplace(excluded).applyfunc(sp.cancel)
-                      .applyfunc(sp.expand) for m in (M_, A_, B_))
+        M_, A_, B_ = (expand_cancel(m.xreplace(pairs).xreplace(excluded))
+                      for m in (M_, A_, B_))
         derivatives = SIDE_FORCE_DERIVATIVES + PRIMED_ROLL_YAW_DERIVATIVES
         extra = ()
     order = tuple(q.name for q in derivatives) + REFERENCE_PARAMETERS + extra
@@ -229,17 +261,53 @@ def _lateral(force_model: ForceModel, extended: bool, primed: bool) -> Form:
                 M_, A_, B_, outputs, C)
 
 
-def forms(force_model: ForceModel | None = None) -> tuple[Form, ...]:
-    """Every emitted form, in a fixed order."""
+#: The emitted forms, in the order of :func:`forms`.
+FORM_NAMES = ("longitudinal", "longitudinal_extended", "lateral", "lateral_extended",
+              "lateral_unprimed", "longitudinal_wind", "longitudinal_wind_extended")
+
+
+def shared_derivation(force_model: ForceModel) -> None:
+    """Derive, once per process, what every form is built from: the normalised 12-state system.
+
+    It is cached, so that processes forked afterwards
+    (:mod:`smallpert.derivation.parallel`) inherit it.
+
+    Parameters
+    ----------
+    force_model : ForceModel
+        The model to derive.
+    """
+    _normalised_full_cached(force_model)
+
+
+def forms(force_model: ForceModel | None = None,
+          names: tuple[str, ...] = FORM_NAMES) -> tuple[Form, ...]:
+    """Every emitted form, in a fixed order; or the forms named, in the order given.
+
+    Parameters
+    ----------
+    force_model : ForceModel, optional
+        The model to derive; the default model when omitted.
+    names : tuple of str
+        Names from :data:`FORM_NAMES`.
+    """
     from smallpert.derivation.wind import wind_form  # it builds on this module's Form
 
     force_model = force_model or ForceModel()
-    body = (_longitudinal(force_model, extended=False),
-            _longitudinal(force_model, extended=True))
-    return (
-        *body,
-        _lateral(force_model, extended=False, primed=True),
-        _lateral(force_model, extended=True, primed=True),
-        _lateral(force_model, extended=False, primed=False),
-        *(wind_form(form) for form in body),
-    )
+    unknown = [name for name in names if name not in FORM_NAMES]
+    if unknown:
+        raise ValueError(f"no form named {', '.join(unknown)}: expected one of {FORM_NAMES}")
+    built: dict[str, Form] = {}
+
+    def build(name: str) -> Form:
+        if name not in built:
+            if name.startswith("longitudinal_wind"):
+                built[name] = wind_form(build(name.replace("_wind", "")))
+            elif name.startswith("longitudinal"):
+                built[name] = _longitudinal(force_model, extended=name.endswith("_extended"))
+            else:
+                built[name] = _lateral(force_model, extended="_extended" in name,
+                                       primed=not name.endswith("_unprimed"))
+        return built[name]
+
+    return tuple(build(name) for name in names)
