@@ -31,6 +31,7 @@ from smallpert.analysis.closed_loop.evaluation import (
 from smallpert.analysis.closed_loop.loops import Gains, build_loop, select_states
 from smallpert.analysis.closed_loop.modal import decompose, time_weighted_ise
 from smallpert.analysis.closed_loop.requirements import ROLES
+from smallpert.analysis.closed_loop.system import to_control
 
 # The student report's single loops that no gains of their structure make meet the requirements
 # (their physical reasons are in analysis/closed_loop/channels.py), with the requirements
@@ -75,7 +76,7 @@ def _independent_figures(loop):
     poles = np.linalg.eigvals(closed.A)
     # 100,001 samples over 16 slowest time constants (at least 60 s)
     t = np.linspace(0.0, max(16.0 / np.min(np.abs(poles.real)), 60.0), 100001)
-    sub = closed[loop.output, loop.command]
+    sub = to_control(closed[loop.output, loop.command])
     info = ct.step_info(sub, timepts=t)
     upward, downward, phase = [], [], []
     for g in loop.opened.values():
@@ -255,7 +256,7 @@ def test_time_weighted_ise_matches_quadrature_and_lyapunov():
                                  modes=replace(decompose(sub.A), reliable=False))
     assert modal == pytest.approx(lyapunov, rel=1e-9)
     t = np.linspace(0.0, 150.0, 15001)
-    e = np.squeeze(ct.forced_response(sub, timepts=t, inputs=np.ones_like(t)).outputs)
+    e = np.squeeze(ct.forced_response(to_control(sub), timepts=t, inputs=np.ones_like(t)).outputs)
     assert modal == pytest.approx(np.trapezoid(t**2 * e**2, t), rel=1e-3)
 
 
@@ -279,10 +280,10 @@ def test_loop_gain_from_the_closed_loop_equals_the_opened_loop(name):
     plant_inputs = select_states(fc1_models()[channel.model], channel.states).input_labels
     for f in channel.feedbacks:
         inp, out = break_signals(plant_inputs, f)
-        h = loop.closed[out, inp]
+        h = to_control(loop.closed[out, inp])
         for w in (0.05, 0.5, 2.0, 8.0):
             hw = complex(np.squeeze(h(1j * w)))
-            direct = -complex(np.squeeze(loop.opened[f.name](1j * w)))
+            direct = -complex(np.squeeze(to_control(loop.opened[f.name])(1j * w)))
             assert -hw / (1.0 + hw) == pytest.approx(direct, rel=1e-9), (f.name, w)
 
 
@@ -298,8 +299,8 @@ def test_set_point_weight_shapes_only_the_command_response():
     designed = loop.design
     assert 0.0 <= designed["pitch"].b < 1.0
     unit = {"pitch": replace(designed["pitch"], b=1.0)}
-    a = build_loop(plant, channel.feedbacks, designed, ACTUATOR_LAGS)
-    b = build_loop(plant, channel.feedbacks, unit, ACTUATOR_LAGS)
+    a = to_control(build_loop(plant, channel.feedbacks, designed, ACTUATOR_LAGS))
+    b = to_control(build_loop(plant, channel.feedbacks, unit, ACTUATOR_LAGS))
     np.testing.assert_array_equal(a.A, b.A)
     for w in (0.1, 1.0, 10.0):
         assert complex(np.squeeze(a["theta", "d_delta_e"](1j * w))) == pytest.approx(

@@ -25,6 +25,7 @@ from smallpert.analysis.closed_loop.loops import (
 )
 from smallpert.analysis.closed_loop.lqr import LQR_SETS, design_lqr, lqr_blocks
 from smallpert.analysis.closed_loop.metrics import dc_gain
+from smallpert.analysis.closed_loop.system import to_control
 
 
 def test_hand_typed_plants_match_the_project_models():
@@ -46,9 +47,10 @@ def test_hand_typed_plants_match_the_project_models():
 
 
 def _python_control(loop: Interconnection) -> ct.StateSpace:
-    return ct.interconnect(loop.blocks, inplist=list(loop.inputs), outlist=list(loop.outputs),
-                           inputs=list(loop.inputs), outputs=list(loop.outputs),
-                           check_unused=False, name=loop.name)
+    # python-control's own blocks: the same matrices and names as the project's
+    return ct.interconnect([to_control(b) for b in loop.blocks], inplist=list(loop.inputs),
+                           outlist=list(loop.outputs), inputs=list(loop.inputs),
+                           outputs=list(loop.outputs), check_unused=False, name=loop.name)
 
 
 def _assert_same_system(ours: ct.StateSpace, theirs: ct.StateSpace) -> None:
@@ -129,7 +131,7 @@ def test_pid_frequency_response_is_the_textbook_law():
         s = 1j * w
         from_ref = -(g.kp + g.ki / s)
         from_meas = -(-(g.kp + g.ki / s) - g.kd * s / (g.tf * s + 1.0))
-        resp = pid(s)
+        resp = to_control(pid)(s)
         assert resp[0, 0] == pytest.approx(from_ref, rel=1e-12)
         assert resp[0, 1] == pytest.approx(from_meas, rel=1e-12)
 
@@ -138,8 +140,8 @@ def test_washout_blocks_steady_rate_and_passes_fast_rate():
     # tw·s/(tw·s + 1): zero at DC, → 1 at high frequency (times sign·kp).
     yd = washout_controller(Gains(kp=1.7, tw=1.0), 1.0, measured="r", output="delta_r_cmd",
                             name="yaw_damper")
-    assert abs(complex(yd(1e-9))) < 1e-8
-    assert complex(yd(1e6j)) == pytest.approx(1.7, rel=1e-5)
+    assert abs(complex(to_control(yd)(1e-9))) < 1e-8
+    assert complex(to_control(yd)(1e6j)) == pytest.approx(1.7, rel=1e-5)
 
 
 def test_select_states_refuses_to_drop_a_state_that_feeds_others():
@@ -183,7 +185,7 @@ def test_integral_action_rejects_plant_input_disturbance_by_final_value_theorem(
 def _simulated(loop, inp: str) -> tuple[float, float]:
     """(last sample, peak |y|) of the output after a unit step in ``inp``."""
     t = np.linspace(0.0, _horizon(loop), 4001)
-    y = np.squeeze(ct.forced_response(loop.closed[loop.output, inp], timepts=t,
+    y = np.squeeze(ct.forced_response(to_control(loop.closed[loop.output, inp]), timepts=t,
                                       inputs=np.ones_like(t)).outputs)
     return float(y[-1]), float(np.max(np.abs(y)))
 
@@ -244,7 +246,7 @@ def _dense(loop, inp: str, step: float):
     """(t, y) of a step in ``inp`` by python-control, for 16 slowest time constants."""
     end = min(_horizon(loop), 3000.0)
     t = np.linspace(0.0, end, 300001)
-    y = np.squeeze(ct.forced_response(loop.closed[loop.output, inp], timepts=t,
+    y = np.squeeze(ct.forced_response(to_control(loop.closed[loop.output, inp]), timepts=t,
                                       inputs=step * np.ones_like(t)).outputs)
     return t, y
 
@@ -277,7 +279,7 @@ def test_rise_and_settling_times_match_python_control(name):
     loop = fc1_loops()[name]
     poles = loop.evaluation.poles
     t = np.linspace(0.0, max(16.0 / np.min(np.abs(poles.real)), 60.0), 100001)
-    info = ct.step_info(loop.closed[loop.output, loop.command], timepts=t)
+    info = ct.step_info(to_control(loop.closed[loop.output, loop.command]), timepts=t)
     step = loop.evaluation.step
     assert step.rise_time_s == pytest.approx(info["RiseTime"], rel=0.02, abs=0.05)
     assert step.settling_time_s == pytest.approx(info["SettlingTime"], rel=0.02, abs=0.05)

@@ -17,7 +17,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
@@ -34,6 +33,7 @@ from smallpert.analysis.closed_loop.modal import (
     transfer,
 )
 from smallpert.analysis.closed_loop.requirements import Requirements
+from smallpert.analysis.closed_loop.system import NamedSystem
 
 __all__ = ["BANDWIDTH_SWEEP", "DESIGN_SWEEP", "MARGIN_PENALTY", "PERFORMANCE_PENALTY",
            "STABILITY_BARRIER", "SWEEP", "UNSTABLE_COST", "AffineSystem", "Compact",
@@ -94,21 +94,22 @@ class AffineSystem:
                      for i, m in enumerate(self.matrices))
 
 
-def affine_system(build: Callable[[NDArray[np.float64]], ct.StateSpace],
+def affine_system(build: Callable[[NDArray[np.float64]], NamedSystem],
                   origin: NDArray[np.float64]) -> AffineSystem:
     """Sample ``build`` at ``origin`` and at ``origin + e_k`` to get an affine model.
 
     Parameters
     ----------
     build : callable
-        Gains (ndarray) -> the closed loop as a ``control.StateSpace``; affine in the gains.
+        Gains (ndarray) -> the closed loop as a ``NamedSystem``; affine in the gains.
     origin : ndarray
         The gains at which the model is sampled.
 
     Examples
     --------
-    >>> import control as ct, numpy as np
-    >>> aff = affine_system(lambda g: ct.ss([[-g[0]]], [[1.0]], [[1.0]], 0), np.array([1.0]))
+    >>> import numpy as np
+    >>> aff = affine_system(lambda g: NamedSystem([[-g[0]]], [[1.0]], [[1.0]], 0, inputs=["u"],
+    ...                                           outputs=["y"]), np.array([1.0]))
     >>> float(aff.at(np.array([3.0]))[0][0, 0])
     -3.0
     """

@@ -51,7 +51,6 @@ from collections.abc import Callable, Mapping, MutableMapping, Sequence
 from dataclasses import replace
 from typing import Any
 
-import control as ct
 import numpy as np
 import scipy.optimize
 from numpy.typing import NDArray
@@ -81,6 +80,7 @@ from smallpert.analysis.closed_loop.loops import (
 )
 from smallpert.analysis.closed_loop.modal import decompose, frequency_response
 from smallpert.analysis.closed_loop.requirements import ROLES
+from smallpert.analysis.closed_loop.system import NamedSystem
 
 __all__ = ["DERIVATIVE_FILTER", "DESIGN_STEPS", "DUTCH_ROLL_DAMPING", "GLOBAL_GENERATIONS",
            "MAX_ITERATIONS", "WASHOUT_TIME", "DesignError", "design_channel", "design_problem",
@@ -124,7 +124,7 @@ def design_settings() -> dict[str, Any]:
             "steps": dict(DESIGN_STEPS)}
 
 
-def gain_names(f: Feedback, plant: ct.StateSpace) -> tuple[str, ...]:
+def gain_names(f: Feedback, plant: NamedSystem) -> tuple[str, ...]:
     """Gains designed for a feedback: kb = kp·b is the set-point-weighted gain.
 
     PID with b on a surface; PI with b on thrust (the engine lag makes a derivative term
@@ -135,7 +135,7 @@ def gain_names(f: Feedback, plant: ct.StateSpace) -> tuple[str, ...]:
     ----------
     f : Feedback
         The feedback.
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     """
     if f.law == "p":
@@ -164,11 +164,11 @@ def _partial_gains(channel: Channel, index: int, designed: Mapping[str, Gains],
     return gains
 
 
-def _design_plant(plant: ct.StateSpace, channel: Channel, index: int) -> ct.StateSpace:
+def _design_plant(plant: NamedSystem, channel: Channel, index: int) -> NamedSystem:
     return drop_free_integrators(plant, [f.measured for f in channel.feedbacks[:index + 1]])
 
 
-def _loop_models(plant: ct.StateSpace, channel: Channel, index: int,
+def _loop_models(plant: NamedSystem, channel: Channel, index: int,
                  designed: Mapping[str, Gains], names: tuple[str, ...], *,
                  opened: bool = True) -> tuple[AffineSystem, list[AffineSystem]]:
     """Affine closed loop and affine opened loops at every break point closed so far.
@@ -180,8 +180,8 @@ def _loop_models(plant: ct.StateSpace, channel: Channel, index: int,
     plant = _design_plant(plant, channel, index)
     origin = np.ones(len(names))
 
-    def builder(break_at: str | None) -> Callable[[NDArray[np.float64]], ct.StateSpace]:
-        def build(g: NDArray[np.float64]) -> ct.StateSpace:
+    def builder(break_at: str | None) -> Callable[[NDArray[np.float64]], NamedSystem]:
+        def build(g: NDArray[np.float64]) -> NamedSystem:
             gains = _partial_gains(channel, index, designed, names, g)
             return build_loop(plant, feedbacks, gains, ACTUATOR_LAGS, break_at=break_at)
         return build
@@ -191,8 +191,8 @@ def _loop_models(plant: ct.StateSpace, channel: Channel, index: int,
             [affine_system(builder(name), origin) for name in breaks])
 
 
-def _unit_loop(plant: ct.StateSpace, channel: Channel, index: int,
-               designed: Mapping[str, Gains]) -> ct.StateSpace:
+def _unit_loop(plant: NamedSystem, channel: Channel, index: int,
+               designed: Mapping[str, Gains]) -> NamedSystem:
     """The loop of feedback ``index`` opened at its own break point with kp = 1 alone."""
     gains = dict(designed)
     gains[channel.feedbacks[index].name] = Gains(kp=1.0, tf=DERIVATIVE_FILTER, tw=WASHOUT_TIME)
@@ -200,13 +200,13 @@ def _unit_loop(plant: ct.StateSpace, channel: Channel, index: int,
                       gains, ACTUATOR_LAGS, break_at=channel.feedbacks[index].name)
 
 
-def _disturbance(plant: ct.StateSpace, channel: Channel, index: int) -> str:
+def _disturbance(plant: NamedSystem, channel: Channel, index: int) -> str:
     """The plant input whose step disturbance the design of loop ``index`` rejects."""
     f = channel.feedbacks[index]
     return f.drives if f.drives in plant.input_labels else channel.disturbance
 
 
-def design_problem(plant: ct.StateSpace, channel: Channel, index: int,
+def design_problem(plant: NamedSystem, channel: Channel, index: int,
                    designed: Mapping[str, Gains], names: tuple[str, ...]) -> Problem:
     """What the cost of feedback ``index``'s gains ``names`` needs, assembled once: the
     affine closed loop restricted to the command, the disturbance and every break point,
@@ -214,7 +214,7 @@ def design_problem(plant: ct.StateSpace, channel: Channel, index: int,
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     channel : Channel
         The channel whose feedback is designed.
@@ -257,7 +257,7 @@ def design_problem(plant: ct.StateSpace, channel: Channel, index: int,
                     names, times)
 
 
-def _grid_starts(problem: Problem, opened: ct.StateSpace) -> list[NDArray[np.float64]]:
+def _grid_starts(problem: Problem, opened: NamedSystem) -> list[NDArray[np.float64]]:
     """Classical PID starting points, every sign pattern of kp, ki, kd (b = 1).
 
     For a crossover ω_c on a log grid: |kp| = 1/|L_unit(jω_c)|, |ki| = |kp|·ω_c·{1/4, 1},
@@ -295,7 +295,7 @@ def _nelder_mead(cost: Callable[[NDArray[np.float64]], float], x0: NDArray[np.fl
     return scipy.optimize.minimize(cost, x0, method="Nelder-Mead", options=options)
 
 
-def _design_pid(plant: ct.StateSpace, channel: Channel, index: int,
+def _design_pid(plant: NamedSystem, channel: Channel, index: int,
                 designed: Mapping[str, Gains]) -> Gains:
     """Return the optimal gains of PID feedback ``index`` of ``channel`` (module docstring)."""
     f = channel.feedbacks[index]
@@ -360,7 +360,7 @@ def _dutch_roll_damping(a: NDArray[np.float64], frequency: float) -> float:
     return float(-pole.real / abs(pole))
 
 
-def _design_washout(plant: ct.StateSpace, channel: Channel, index: int,
+def _design_washout(plant: NamedSystem, channel: Channel, index: int,
                     designed: Mapping[str, Gains]) -> Gains:
     """Return the smallest washout gain that gives the Dutch roll damping ratio 0.3."""
     names = ("kp",)
@@ -387,7 +387,7 @@ def _design_washout(plant: ct.StateSpace, channel: Channel, index: int,
     return Gains(kp=float(kp), tf=DERIVATIVE_FILTER, tw=WASHOUT_TIME)
 
 
-def design_channel(plant: ct.StateSpace, channel: Channel,
+def design_channel(plant: NamedSystem, channel: Channel,
                    cache: MutableMapping[Any, Gains] | None = None) -> dict[str, Gains]:
     """Return the designed gains of every feedback of ``channel`` on ``plant``.
 
@@ -416,11 +416,10 @@ def design_channel(plant: ct.StateSpace, channel: Channel,
 
     Examples
     --------
-    >>> import control as ct
     >>> from smallpert.analysis.closed_loop.channels import Channel
     >>> from smallpert.analysis.closed_loop.loops import Feedback
-    >>> g = ct.ss([[-1.0]], [[2.0]], [[1.0]], 0, states=["theta"], inputs=["delta_T"],
-    ...           outputs=["theta"], name="plant")
+    >>> g = NamedSystem([[-1.0]], [[2.0]], [[1.0]], 0, states=["theta"], inputs=["delta_T"],
+    ...                 outputs=["theta"], name="plant")
     >>> ch = Channel("demo", "demo", "longitudinal", ("theta",),
     ...              (Feedback("pitch", "theta", "delta_T", 1.0, role="thrust"),), "theta",
     ...              "delta_T")

@@ -20,7 +20,6 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from typing import Any
 
-import control as ct
 import numpy as np
 from threadpoolctl import threadpool_limits
 
@@ -36,6 +35,7 @@ from smallpert.analysis.closed_loop.lqr import (
 )
 from smallpert.analysis.closed_loop.metrics import LoopEvaluation, evaluate_loop
 from smallpert.analysis.closed_loop.requirements import ROLES, assess
+from smallpert.analysis.closed_loop.system import NamedSystem, named_system
 from smallpert.generated import metadata
 
 __all__ = ["LOOP_NAMES", "DesignedLoop", "design_loops", "lateral_stabilization",
@@ -57,8 +57,8 @@ class DesignedLoop:
     title: str
     family: str
     model: str
-    closed: ct.StateSpace | None
-    opened: dict[str, ct.StateSpace]
+    closed: NamedSystem | None
+    opened: dict[str, NamedSystem]
     output: str
     disturbance: str
     command_step: float
@@ -139,7 +139,7 @@ def _gains_dict(g: Gains, law: str) -> dict[str, float]:
     return {"kp": g.kp, "ki": g.ki, "kd": g.kd, "tf": g.tf, "b": g.b}
 
 
-def _channel_loop(models: Mapping[str, ct.StateSpace], channel: Channel,
+def _channel_loop(models: Mapping[str, NamedSystem], channel: Channel,
                   cache: dict[Any, Gains]) -> DesignedLoop:
     common: dict[str, Any] = dict(name=channel.name, title=channel.title, family=channel.family,
                   model=channel.model, output=channel.command,
@@ -163,7 +163,7 @@ def _channel_loop(models: Mapping[str, ct.StateSpace], channel: Channel,
     return loop
 
 
-def _right_half_plane_zeros(plant: ct.StateSpace, channel: Channel) -> list[complex]:
+def _right_half_plane_zeros(plant: NamedSystem, channel: Channel) -> list[complex]:
     """Zeros with positive real part of the plant path from the surface (or thrust) the
     channel ends on to its commanded output: what limits any loop on that path (an inner
     loop on the same input cannot move them)."""
@@ -171,14 +171,14 @@ def _right_half_plane_zeros(plant: ct.StateSpace, channel: Channel) -> list[comp
     while drives not in plant.input_labels:
         drives = next(f.drives for f in channel.feedbacks if f.measured == drives)
     try:
-        zeros = np.atleast_1d(ct.zeros(plant[channel.command, drives]))
+        zeros = plant[channel.command, drives].zeros()
     except (ValueError, np.linalg.LinAlgError):
         return []
     return sorted((complex(z) for z in zeros if np.isfinite(z) and z.real > 1e-9),
                   key=lambda z: (abs(z), z.imag))
 
 
-def _lqr_loop(models: Mapping[str, ct.StateSpace], spec: LqrLoop,
+def _lqr_loop(models: Mapping[str, NamedSystem], spec: LqrLoop,
               cache: dict[Any, Any]) -> DesignedLoop:
     lqr_set = get_lqr_set(spec.lqr_set)
     plant = models[lqr_set.model]
@@ -202,7 +202,7 @@ def _lqr_loop(models: Mapping[str, ct.StateSpace], spec: LqrLoop,
                             design_error=f"design failed: {error}", **common)
 
 
-def _design_group(models: Mapping[str, ct.StateSpace], names: Sequence[str]
+def _design_group(models: Mapping[str, NamedSystem], names: Sequence[str]
                   ) -> list[DesignedLoop]:
     """Design, build and evaluate the loops of one group (in a worker process)."""
     cache: dict[Any, Any] = {}
@@ -230,28 +230,6 @@ def _design_group(models: Mapping[str, ct.StateSpace], names: Sequence[str]
     return loops
 
 
-def _pack(system: ct.StateSpace) -> tuple[Any, ...]:
-    """A StateSpace as picklable arrays and labels (python-control's own objects are not)."""
-    return (np.asarray(system.A), np.asarray(system.B), np.asarray(system.C),
-            np.asarray(system.D), list(system.input_labels), list(system.output_labels),
-            list(system.state_labels), system.name)
-
-
-def _unpack(packed: tuple[Any, ...]) -> ct.StateSpace:
-    a, b, c, d, inputs, outputs, states, name = packed
-    return ct.ss(a, b, c, d, inputs=inputs, outputs=outputs, states=states, name=name)
-
-
-def _design_group_packed(models: Mapping[str, tuple[Any, ...]], names: Sequence[str]
-                         ) -> list[DesignedLoop]:
-    """:func:`_design_group` across a process boundary: systems travel as arrays."""
-    loops = _design_group({k: _unpack(v) for k, v in models.items()}, names)
-    for loop in loops:
-        loop.closed = _pack(loop.closed) if loop.closed is not None else None
-        loop.opened = {k: _pack(v) for k, v in loop.opened.items()}
-    return loops
-
-
 def _workers(requested: int | None, groups: int) -> int:
     if requested is not None:
         return max(1, min(requested, groups))
@@ -262,7 +240,7 @@ def _workers(requested: int | None, groups: int) -> int:
     return max(1, min(cores, groups))
 
 
-def design_loops(models: Mapping[str, ct.StateSpace], names: Sequence[str] | None = None, *,
+def design_loops(models: Mapping[str, NamedSystem], names: Sequence[str] | None = None, *,
                  workers: int | None = None, progress: Progress | None = None
                  ) -> list[DesignedLoop]:
     """Design, build and evaluate the named loops (default: all) on the given plants.
@@ -275,7 +253,7 @@ def design_loops(models: Mapping[str, ct.StateSpace], names: Sequence[str] | Non
 
     Parameters
     ----------
-    models : mapping of str to control.StateSpace
+    models : mapping of str to NamedSystem
         ``"longitudinal"`` and ``"lateral"`` (extended) plants; either may be missing.
     names : sequence of str, optional
         Loops to design (default all).
@@ -295,6 +273,7 @@ def design_loops(models: Mapping[str, ct.StateSpace], names: Sequence[str] | Non
     names = list(LOOP_NAMES if names is None else names)
     for name in names:
         models[loop_family(name)]  # KeyError for a family without data
+    plants = {k: named_system(v) for k, v in models.items()}
     groups: dict[Any, list[str]] = {}
     for name in names:
         groups.setdefault(_group_key(name), []).append(name)
@@ -312,20 +291,14 @@ def design_loops(models: Mapping[str, ct.StateSpace], names: Sequence[str] | Non
 
     if count == 1:
         for group in ordered:
-            finished(_design_group(models, group))
+            finished(_design_group(plants, group))
     else:
         context = multiprocessing.get_context(
             "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
-        packed = {k: _pack(v) for k, v in models.items()}
         with ProcessPoolExecutor(max_workers=count, mp_context=context) as pool:
-            futures = [pool.submit(_design_group_packed, packed, group) for group in ordered]
+            futures = [pool.submit(_design_group, plants, group) for group in ordered]
             for future in as_completed(futures):
-                loops = future.result()
-                for loop in loops:
-                    if loop.closed is not None:
-                        loop.closed = _unpack(loop.closed)
-                    loop.opened = {k: _unpack(v) for k, v in loop.opened.items()}
-                finished(loops)
+                finished(future.result())
     return [done[name] for name in names]
 
 
@@ -415,7 +388,7 @@ def loop_record(loop: DesignedLoop) -> dict[str, Any]:
     return record
 
 
-def lateral_stabilization(plant: ct.StateSpace, gains: Mapping[str, Gains]
+def lateral_stabilization(plant: NamedSystem, gains: Mapping[str, Gains]
                           ) -> list[dict[str, Any]]:
     """Say which lateral loop stabilises the bare Dutch roll and spiral, loop by loop.
 
@@ -425,7 +398,7 @@ def lateral_stabilization(plant: ct.StateSpace, gains: Mapping[str, Gains]
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The lateral extended plant.
     gains : mapping of str to Gains
         The roll-hold channel's designed gains, by feedback name.

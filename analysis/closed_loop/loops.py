@@ -1,6 +1,7 @@
 """Closed-loop interconnections: PID, washout, actuator, sensor and disturbances around a plant.
 
-Every block is a python-control ``StateSpace`` with named signals, and :func:`connect`
+Every block is a :class:`~smallpert.analysis.closed_loop.system.NamedSystem` (python-control's
+``StateSpace`` attributes, without importing python-control) with named signals, and :func:`connect`
 joins them by name (what :func:`control.interconnect` does for linear blocks, in closed
 form: the design builds loops by the hundred, and python-control's general route, which
 linearizes the interconnected system numerically, costs some forty times as much a loop;
@@ -27,8 +28,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-import control as ct
 import numpy as np
+
+from smallpert.analysis.closed_loop.system import NamedSystem, summing_junction
 
 __all__ = ["Feedback", "Gains", "Interconnection", "build_loop", "connect",
            "drop_free_integrators", "first_order_lag", "loop_blocks", "pid_controller",
@@ -95,7 +97,7 @@ class Feedback:
     role: str = "attitude"
 
 
-def first_order_lag(tau: float, *, input: str, output: str, name: str) -> ct.StateSpace:
+def first_order_lag(tau: float, *, input: str, output: str, name: str) -> NamedSystem:
     """Return the unity-gain lag 1/(tau·s + 1) as a named one-state system.
 
     Parameters
@@ -113,12 +115,12 @@ def first_order_lag(tau: float, *, input: str, output: str, name: str) -> ct.Sta
     >>> float(lag.dcgain())
     1.0
     """
-    return ct.ss([[-1.0 / tau]], [[1.0 / tau]], [[1.0]], [[0.0]],
-                 inputs=[input], outputs=[output], states=[f"{name}_x"], name=name)
+    return NamedSystem([[-1.0 / tau]], [[1.0 / tau]], [[1.0]], [[0.0]],
+                       inputs=[input], outputs=[output], states=[f"{name}_x"], name=name)
 
 
 def pid_controller(gains: Gains, sign: float, *, measured: str, output: str,
-                   name: str) -> ct.StateSpace:
+                   name: str) -> NamedSystem:
     """Return a PID law with derivative filter on the measurement, as a named system.
 
     Inputs ``{measured}_ref`` and ``{measured}_meas``; output ``output``. States: the error
@@ -161,14 +163,14 @@ def pid_controller(gains: Gains, sign: float, *, measured: str, output: str,
     d = [[sign * gains.kp * gains.b, -sign * (gains.kp + gains.kd / gains.tf)]]
     inputs = [f"{measured}_ref", f"{measured}_meas"]
     if not states:
-        return ct.ss(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((1, 0)), d,
-                     inputs=inputs, outputs=[output], name=name)
-    return ct.ss(np.diag(a_rows), np.array(b_rows), sign * np.array([c_cols]), d,
-                 inputs=inputs, outputs=[output], states=states, name=name)
+        return NamedSystem(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((1, 0)), d,
+                           inputs=inputs, outputs=[output], name=name)
+    return NamedSystem(np.diag(a_rows), np.array(b_rows), sign * np.array([c_cols]), d,
+                       inputs=inputs, outputs=[output], states=states, name=name)
 
 
 def washout_controller(gains: Gains, sign: float, *, measured: str, output: str,
-                       name: str) -> ct.StateSpace:
+                       name: str) -> NamedSystem:
     """Return the washed-out rate feedback sign·kp·tw·s/(tw·s + 1) as a named system.
 
     The washout passes the Dutch-roll frequencies and blocks the steady yaw rate of a turn
@@ -195,12 +197,12 @@ def washout_controller(gains: Gains, sign: float, *, measured: str, output: str,
     True
     """
     k = sign * gains.kp
-    return ct.ss([[-1.0 / gains.tw]], [[1.0 / gains.tw]], [[-k]], [[k]],
-                 inputs=[f"{measured}_meas"], outputs=[output],
-                 states=[f"{name}_washout"], name=name)
+    return NamedSystem([[-1.0 / gains.tw]], [[1.0 / gains.tw]], [[-k]], [[k]],
+                       inputs=[f"{measured}_meas"], outputs=[output],
+                       states=[f"{name}_washout"], name=name)
 
 
-def select_states(plant: ct.StateSpace, keep: Sequence[str]) -> ct.StateSpace:
+def select_states(plant: NamedSystem, keep: Sequence[str]) -> NamedSystem:
     """Return the plant restricted to the states ``keep`` (pure integrators that feed nothing).
 
     Dropping e.g. ``y_E`` or ``psi`` removes an unobservable pole at the origin from a loop
@@ -208,16 +210,15 @@ def select_states(plant: ct.StateSpace, keep: Sequence[str]) -> ct.StateSpace:
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     keep : sequence of str
         State names to keep.
 
     Examples
     --------
-    >>> import control as ct
-    >>> g = ct.ss([[-1.0, 0.0], [1.0, 0.0]], [[1.0], [0.0]], [[1.0, 0.0], [0.0, 1.0]], 0,
-    ...           states=["a", "b"], outputs=["a", "b"], inputs=["u"])
+    >>> g = NamedSystem([[-1.0, 0.0], [1.0, 0.0]], [[1.0], [0.0]], [[1.0, 0.0], [0.0, 1.0]], 0,
+    ...                 states=["a", "b"], outputs=["a", "b"], inputs=["u"])
     >>> select_states(g, ["a"]).state_labels
     ['a']
     """
@@ -228,27 +229,26 @@ def select_states(plant: ct.StateSpace, keep: Sequence[str]) -> ct.StateSpace:
         raise ValueError(f"dropped states {[labels[i] for i in dropped]} feed kept states")
     outputs = [i for i, name in enumerate(plant.output_labels)
                if not dropped or np.all(plant.C[i, dropped] == 0.0)]
-    return ct.ss(plant.A[np.ix_(index, index)], plant.B[index, :],
-                 plant.C[np.ix_(outputs, index)], plant.D[outputs, :],
-                 states=[labels[i] for i in index], inputs=list(plant.input_labels),
-                 outputs=[plant.output_labels[i] for i in outputs], name="plant")
+    return NamedSystem(plant.A[np.ix_(index, index)], plant.B[index, :],
+                       plant.C[np.ix_(outputs, index)], plant.D[outputs, :],
+                       states=[labels[i] for i in index], inputs=list(plant.input_labels),
+                       outputs=[plant.output_labels[i] for i in outputs], name="plant")
 
 
-def drop_free_integrators(plant: ct.StateSpace, measured: Sequence[str]) -> ct.StateSpace:
+def drop_free_integrators(plant: NamedSystem, measured: Sequence[str]) -> NamedSystem:
     """Return the plant without the states that no state depends on and no loop measures.
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     measured : sequence of str
         Signals the loops measure (their states are kept).
 
     Examples
     --------
-    >>> import control as ct
-    >>> g = ct.ss([[-1.0, 0.0], [1.0, 0.0]], [[1.0], [0.0]], [[1.0, 0.0], [0.0, 1.0]], 0,
-    ...           states=["r", "psi"], outputs=["r", "psi"], inputs=["u"])
+    >>> g = NamedSystem([[-1.0, 0.0], [1.0, 0.0]], [[1.0], [0.0]], [[1.0, 0.0], [0.0, 1.0]], 0,
+    ...                 states=["r", "psi"], outputs=["r", "psi"], inputs=["u"])
     >>> drop_free_integrators(g, ["r"]).state_labels
     ['r']
     """
@@ -263,7 +263,7 @@ class Interconnection:
     of :func:`control.interconnect`, as ``inplist``/``outlist``, for the tests' second
     route)."""
 
-    blocks: list[ct.StateSpace]
+    blocks: list[NamedSystem]
     inputs: tuple[str, ...]
     outputs: tuple[str, ...]
     name: str
@@ -280,7 +280,7 @@ def _block_diagonal(matrices: Sequence[np.ndarray]) -> np.ndarray:
     return out
 
 
-def connect(loop: Interconnection) -> ct.StateSpace:
+def connect(loop: Interconnection) -> NamedSystem:
     """Join the loop's linear blocks by signal name, with its named external inputs and
     outputs.
 
@@ -298,9 +298,8 @@ def connect(loop: Interconnection) -> ct.StateSpace:
 
     Examples
     --------
-    >>> import control as ct
-    >>> g = ct.ss([[-1.0]], [[1.0]], [[1.0]], 0, inputs=["u"], outputs=["y"], name="g")
-    >>> e = ct.summing_junction(["r", "-y"], "u", name="e")   # u = r − y: 1/(s + 2)
+    >>> g = NamedSystem([[-1.0]], [[1.0]], [[1.0]], 0, inputs=["u"], outputs=["y"], name="g")
+    >>> e = summing_junction(["r", "-y"], "u", name="e")   # u = r − y: 1/(s + 2)
     >>> cl = connect(Interconnection([g, e], ("r",), ("y",), "cl"))
     >>> float(cl.A[0, 0]), cl.state_labels
     (-2.0, ['g_x[0]'])
@@ -334,13 +333,13 @@ def connect(loop: Interconnection) -> ct.StateSpace:
     dy = np.linalg.solve(algebraic, d @ e)
     rows = [producer[label] for label in outputs]
     states = [f"{blk.name}_{s}" for blk in blocks for s in blk.state_labels]
-    return ct.ss(a + b @ k @ cy, b @ (k @ dy + e), cy[rows, :], dy[rows, :],
-                 inputs=list(inputs), outputs=list(outputs), states=states, name=loop.name)
+    return NamedSystem(a + b @ k @ cy, b @ (k @ dy + e), cy[rows, :], dy[rows, :],
+                       inputs=list(inputs), outputs=list(outputs), states=states, name=loop.name)
 
 
-def build_loop(plant: ct.StateSpace, feedbacks: Sequence[Feedback],
+def build_loop(plant: NamedSystem, feedbacks: Sequence[Feedback],
                gains: Mapping[str, Gains], actuator_lags: Mapping[str, float], *,
-               break_at: str | None = None) -> ct.StateSpace:
+               break_at: str | None = None) -> NamedSystem:
     """Return the closed loop (or the loop broken at one actuator command) as a StateSpace.
 
     The blocks and signals are :func:`loop_blocks`'s, joined by :func:`connect`.
@@ -371,9 +370,8 @@ def build_loop(plant: ct.StateSpace, feedbacks: Sequence[Feedback],
 
     Examples
     --------
-    >>> import control as ct
-    >>> g = ct.ss([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
-    ...           outputs=["theta"], name="plant")
+    >>> g = NamedSystem([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
+    ...                 outputs=["theta"], name="plant")
     >>> fb = [Feedback("pitch", "theta", "delta_e", 1.0)]
     >>> cl = build_loop(g, fb, {"pitch": Gains(kp=1.0, ki=1.0)}, {"delta_e": 0.05})
     >>> round(float(cl.dcgain()[list(cl.output_labels).index("theta"), 0]), 9)
@@ -382,14 +380,14 @@ def build_loop(plant: ct.StateSpace, feedbacks: Sequence[Feedback],
     return connect(loop_blocks(plant, feedbacks, gains, actuator_lags, break_at=break_at))
 
 
-def loop_blocks(plant: ct.StateSpace, feedbacks: Sequence[Feedback],
+def loop_blocks(plant: NamedSystem, feedbacks: Sequence[Feedback],
                 gains: Mapping[str, Gains], actuator_lags: Mapping[str, float], *,
                 break_at: str | None = None) -> Interconnection:
     """The blocks of :func:`build_loop`'s loop and its external inputs and outputs.
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     feedbacks : sequence of Feedback
         The loop's feedbacks, inner first.
@@ -401,7 +399,7 @@ def loop_blocks(plant: ct.StateSpace, feedbacks: Sequence[Feedback],
         Name of a feedback (or, for the LQR, a plant input) at which the loop is opened;
         default the closed loop.
     """
-    blocks: list[ct.StateSpace] = [plant]
+    blocks: list[NamedSystem] = [plant]
     driven_by_loop = {f.drives for f in feedbacks}
     inputs, outputs = [], list(plant.output_labels)
     broken = None
@@ -415,23 +413,23 @@ def loop_blocks(plant: ct.StateSpace, feedbacks: Sequence[Feedback],
                                          output=out, name=f.name))
             if f.measured not in driven_by_loop:
                 inputs.append(f"{f.measured}_ref")
-            blocks.append(ct.summing_junction([f"{f.measured}_ref", f"-{f.measured}"],
-                                              f"{f.measured}_error",
-                                              name=f"{f.name}_error"))
+            blocks.append(summing_junction([f"{f.measured}_ref", f"-{f.measured}"],
+                                           f"{f.measured}_error",
+                                           name=f"{f.name}_error"))
             outputs.append(f"{f.measured}_error")
         else:
             blocks.append(washout_controller(gains[f.name], f.sign, measured=f.measured,
                                              output=out, name=f.name))
         # sensor sees the plant output plus the output disturbance d_{measured}
-        blocks.append(ct.summing_junction([f.measured, f"d_{f.measured}"],
-                                          f"{f.measured}_disturbed",
-                                          name=f"{f.name}_output_sum"))
+        blocks.append(summing_junction([f.measured, f"d_{f.measured}"],
+                                       f"{f.measured}_disturbed",
+                                       name=f"{f.name}_output_sum"))
         blocks.append(first_order_lag(f.sensor_lag, input=f"{f.measured}_disturbed",
                                       output=f"{f.measured}_meas", name=f"{f.name}_sensor"))
         inputs.append(f"d_{f.measured}")
     for u in plant.input_labels:
         # the input disturbance d_u enters every plant input, driven or not
-        blocks.append(ct.summing_junction([f"{u}_act", f"d_{u}"], u, name=f"{u}_sum"))
+        blocks.append(summing_junction([f"{u}_act", f"d_{u}"], u, name=f"{u}_sum"))
         inputs.append(f"d_{u}")
         if u in driven_by_loop:
             blocks.append(first_order_lag(actuator_lags[u], input=f"{u}_cmd",

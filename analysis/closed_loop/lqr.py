@@ -14,8 +14,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-import control as ct
 import numpy as np
+import scipy.linalg
 from numpy.typing import NDArray
 
 from smallpert.analysis.closed_loop.channels import (
@@ -30,6 +30,7 @@ from smallpert.analysis.closed_loop.loops import (
     first_order_lag,
     select_states,
 )
+from smallpert.analysis.closed_loop.system import NamedSystem, summing_junction
 
 __all__ = ["LQR_LOOPS", "LQR_SETS", "LqrLoop", "LqrSet", "build_lqr_loop", "design_lqr",
            "design_model", "get_lqr_set", "lqr_blocks"]
@@ -92,21 +93,20 @@ LQR_SETS: tuple[LqrSet, ...] = (
 )
 
 
-def design_model(plant: ct.StateSpace, lqr_set: LqrSet) -> ct.StateSpace:
+def design_model(plant: NamedSystem, lqr_set: LqrSet) -> NamedSystem:
     """Return the LQR design model: plant, actuators and error integrators, inputs = commands.
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     lqr_set : LqrSet
         What the LQR tracks, with which inputs and weights (:func:`get_lqr_set`).
 
     Examples
     --------
-    >>> import control as ct
-    >>> g = ct.ss([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
-    ...           outputs=["theta"])
+    >>> g = NamedSystem([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
+    ...                 outputs=["theta"])
     >>> s = LqrSet("x", "x", "longitudinal", ("theta",), ("delta_e",), ("theta",),
     ...            {"theta": 1.0, "delta_e_act": 1.0, "theta_integral": 1.0},
     ...            {"delta_e": 1.0}, ())
@@ -127,25 +127,24 @@ def design_model(plant: ct.StateSpace, lqr_set: LqrSet) -> ct.StateSpace:
     b[n:n + m, :] = np.diag(1.0 / lags)
     states = (list(plant.state_labels) + [f"{u}_act" for u in lqr_set.inputs]
               + [f"{y}_integral" for y in lqr_set.tracked])
-    return ct.ss(a, b, np.eye(n + m + k), 0, states=states, outputs=states,
-                 inputs=[f"{u}_cmd" for u in lqr_set.inputs], name="lqr_design")
+    return NamedSystem(a, b, np.eye(n + m + k), 0, states=states, outputs=states,
+                       inputs=[f"{u}_cmd" for u in lqr_set.inputs], name="lqr_design")
 
 
-def design_lqr(plant: ct.StateSpace, lqr_set: LqrSet) -> NDArray[np.float64]:
+def design_lqr(plant: NamedSystem, lqr_set: LqrSet) -> NDArray[np.float64]:
     """Return the LQR gain K (inputs × design states) with Bryson's-rule weights.
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     lqr_set : LqrSet
         What the LQR tracks, with which inputs and weights (:func:`get_lqr_set`).
 
     Examples
     --------
-    >>> import control as ct
-    >>> g = ct.ss([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
-    ...           outputs=["theta"])
+    >>> g = NamedSystem([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
+    ...                 outputs=["theta"])
     >>> s = LqrSet("x", "x", "longitudinal", ("theta",), ("delta_e",), ("theta",),
     ...            {"theta": 1.0, "delta_e_act": 1.0, "theta_integral": 1.0},
     ...            {"delta_e": 1.0}, ())
@@ -155,12 +154,16 @@ def design_lqr(plant: ct.StateSpace, lqr_set: LqrSet) -> NDArray[np.float64]:
     model = design_model(plant, lqr_set)
     q = np.diag([1.0 / lqr_set.max_state[s] ** 2 for s in model.state_labels])
     r = np.diag([1.0 / lqr_set.max_input[u] ** 2 for u in lqr_set.inputs])
-    k, _, _ = ct.lqr(model.A, model.B, q, r)
-    return np.asarray(k)
+    # u = −K·x minimises ∫(xᵀQx + uᵀRu)dt: K = R⁻¹BᵀX, X the stabilising solution of the
+    # algebraic Riccati equation AᵀX + XA − XBR⁻¹BᵀX + Q = 0 (Anderson & Moore, *Optimal
+    # Control: Linear Quadratic Methods*, 1990); python-control's lqr solves the same
+    # equation the same way (the tests compare)
+    x = scipy.linalg.solve_continuous_are(model.A, model.B, q, r)
+    return np.linalg.solve(r, model.B.T @ x)
 
 
-def build_lqr_loop(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float64], *,
-                   break_at: str | None = None) -> ct.StateSpace:
+def build_lqr_loop(plant: NamedSystem, lqr_set: LqrSet, gain: NDArray[np.float64], *,
+                   break_at: str | None = None) -> NamedSystem:
     """Return the LQR closed loop with named signals, or the loop broken at one input.
 
     Signal names follow :mod:`smallpert.analysis.closed_loop.loops`: commands ``{y}_ref``,
@@ -171,7 +174,7 @@ def build_lqr_loop(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     lqr_set : LqrSet
         What the LQR tracks, with which inputs and weights (:func:`get_lqr_set`).
@@ -183,9 +186,8 @@ def build_lqr_loop(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float
 
     Examples
     --------
-    >>> import control as ct
-    >>> g = ct.ss([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
-    ...           outputs=["theta"], name="plant")
+    >>> g = NamedSystem([[-1.0]], [[1.0]], [[1.0]], 0, states=["theta"], inputs=["delta_e"],
+    ...                 outputs=["theta"], name="plant")
     >>> s = LqrSet("x", "x", "longitudinal", ("theta",), ("delta_e",), ("theta",),
     ...            {"theta": 1.0, "delta_e_act": 1.0, "theta_integral": 1.0},
     ...            {"delta_e": 1.0}, ())
@@ -196,13 +198,13 @@ def build_lqr_loop(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float
     return connect(lqr_blocks(plant, lqr_set, gain, break_at=break_at))
 
 
-def lqr_blocks(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float64], *,
+def lqr_blocks(plant: NamedSystem, lqr_set: LqrSet, gain: NDArray[np.float64], *,
                break_at: str | None = None) -> Interconnection:
     """The blocks of :func:`build_lqr_loop`'s loop and its external inputs and outputs.
 
     Parameters
     ----------
-    plant : control.StateSpace
+    plant : NamedSystem
         The aircraft's linear model with named signals.
     lqr_set : LqrSet
         What the LQR tracks, with which inputs and weights (:func:`get_lqr_set`).
@@ -223,17 +225,17 @@ def lqr_blocks(plant: ct.StateSpace, lqr_set: LqrSet, gain: NDArray[np.float64],
     b_ctrl[np.arange(k), rows] = 1.0
     b_ctrl[:, n + m:] = -np.eye(k)
     d_ctrl = np.hstack([-gain[:, :n + m], np.zeros((m, k))])
-    controller = ct.ss(np.zeros((k, k)), b_ctrl, -gain[:, n + m:], d_ctrl,
-                       inputs=measured + refs, outputs=outs,
-                       states=[f"{y}_integral" for y in lqr_set.tracked], name="lqr")
+    controller = NamedSystem(np.zeros((k, k)), b_ctrl, -gain[:, n + m:], d_ctrl,
+                             inputs=measured + refs, outputs=outs,
+                             states=[f"{y}_integral" for y in lqr_set.tracked], name="lqr")
     blocks = [plant, controller]
     inputs, outputs = list(refs), list(plant.output_labels)
     for y in lqr_set.tracked:
-        blocks.append(ct.summing_junction([f"{y}_ref", f"-{y}"], f"{y}_error",
-                                          name=f"{y}_error"))
+        blocks.append(summing_junction([f"{y}_ref", f"-{y}"], f"{y}_error",
+                                       name=f"{y}_error"))
         outputs.append(f"{y}_error")
     for u in plant.input_labels:
-        blocks.append(ct.summing_junction([f"{u}_act", f"d_{u}"], u, name=f"{u}_sum"))
+        blocks.append(summing_junction([f"{u}_act", f"d_{u}"], u, name=f"{u}_sum"))
         inputs.append(f"d_{u}")
         if u in lqr_set.inputs:
             blocks.append(first_order_lag(ACTUATOR_LAGS[u], input=f"{u}_cmd",

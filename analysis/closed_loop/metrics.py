@@ -16,20 +16,25 @@ a plotting window. A figure of an unstable loop does not exist (``None``).
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass
 
-import control as ct
 import numpy as np
 import scipy.linalg
 import scipy.optimize
 from numpy.typing import NDArray
 
-from smallpert.analysis.closed_loop.modal import Modes, decompose, frequency_response, step_response
+from smallpert.analysis.closed_loop.modal import (
+    Modes,
+    decompose,
+    frequency_response,
+    step_response,
+    transfer_polynomials,
+)
+from smallpert.analysis.closed_loop.system import NamedSystem
 
 __all__ = ["LoopEvaluation", "Margins", "Peak", "StepMetrics", "bandwidth",
-           "closed_loop_poles", "dc_gain", "evaluate_loop", "loop_margins", "peak_response",
-           "simulated_final_value", "step_metrics"]
+           "closed_loop_poles", "crossing_frequencies", "dc_gain", "evaluate_loop",
+           "loop_margins", "peak_response", "simulated_final_value", "step_metrics"]
 
 #: A gain-margin crossing beyond ±120 dB is the loop opened (or its gain made a million
 #: times larger), not a margin.
@@ -66,7 +71,7 @@ class Margins:
     phase_crossover_rad_s: float
 
 
-def _stable_with_gain(loop: ct.StateSpace, k: float) -> bool:
+def _stable_with_gain(loop: NamedSystem, k: float) -> bool:
     """Whether 1 + k·L = 0 has all its roots in the left half plane (negative feedback)."""
     a, b, c, d = (np.asarray(m, dtype=float) for m in (loop.A, loop.B, loop.C, loop.D))
     denominator = 1.0 + k * d[0, 0]
@@ -76,17 +81,80 @@ def _stable_with_gain(loop: ct.StateSpace, k: float) -> bool:
     return bool(np.all(np.linalg.eigvals(closed).real < 0.0))
 
 
-def loop_margins(loop: ct.StateSpace) -> Margins:
+def crossing_frequencies(loop: NamedSystem) -> tuple[NDArray[np.float64], ...]:
+    """(gains, phase margins in deg, phase-crossover and gain-crossover frequencies in rad/s)
+    of the SISO loop transfer function L = n(s)/d(s), from polynomial roots.
+
+    L(jω) is real where Im[n(jω)·d(−jω)] = 0 and |L(jω)| = 1 where |n(jω)|² − |d(jω)|² = 0;
+    the real non-negative (positive for the gain crossover) roots of these two polynomials
+    in ω are the crossings. A phase crossing is kept where L(jω) ≤ 0 (on the negative real
+    axis; the gain margin there is 1/|L|), and the phase margin at a gain crossing is
+    ∠L − 180° (mod 360°). Every step is python-control's ``stability_margins`` (version
+    0.10, polynomial method), so the figures are the same to the last digit; the tests
+    compare the two.
+
+    Parameters
+    ----------
+    loop : NamedSystem
+        The SISO loop transfer function L (the loop broken at one point).
+
+    Examples
+    --------
+    >>> a = [[-1.0, 1.0, 0.0], [0.0, -1.0, 1.0], [0.0, 0.0, -1.0]]   # L = 4/(s+1)^3
+    >>> gm, pm, w_pc, w_gc = crossing_frequencies(
+    ...     NamedSystem(a, [[0.0], [0.0], [4.0]], [[1.0, 0.0, 0.0]], 0,
+    ...                 inputs=["u"], outputs=["y"]))
+    >>> round(float(gm[0]), 6), round(float(w_pc[0]) ** 2, 9)   # |L(j√3)| = 1/2 at 180°
+    (2.0, 3.0)
+    """
+    num, den = transfer_polynomials(np.asarray(loop.A, dtype=float),
+                                    np.asarray(loop.B, dtype=float)[:, 0],
+                                    np.asarray(loop.C, dtype=float)[0],
+                                    float(np.asarray(loop.D, dtype=float)[0, 0]))
+    num, den = np.trim_zeros(num, "f"), np.trim_zeros(den, "f")
+    num, den = (p if p.size else np.zeros(1) for p in (num, den))
+    num_iw = 1j ** np.arange(len(num) - 1, -1, -1) * num
+    den_iw = 1j ** np.arange(len(den) - 1, -1, -1) * den
+
+    def square(p: NDArray[np.complex128]) -> NDArray[np.float64]:
+        return np.real(np.polymul(p, p.conj()))
+
+    def at(w: NDArray[np.float64]) -> NDArray[np.complex128]:
+        s = np.atleast_1d(1j * w).astype(complex)
+        with np.errstate(all="ignore"):  # a pole on the axis gives inf: no margin there
+            return np.polyval(num, s) / np.polyval(den, s)
+
+    imaginary = np.polysub(np.polymul(num_iw.imag, den_iw.real),
+                           np.polymul(num_iw.real, den_iw.imag))
+    w_180 = np.roots(imaginary)
+    w_180 = np.real(w_180[np.isreal(w_180)])
+    w_180 = w_180[w_180 >= 0.0]
+    response_180 = at(w_180)
+    keep = response_180 <= 0.0  # numpy orders complex numbers by real part first
+    w_180, response_180 = w_180[keep], response_180[keep]
+    order = np.argsort(w_180)
+    w_180, response_180 = w_180[order], response_180[order]
+    w_c = np.roots(np.polysub(square(num_iw), square(den_iw)))
+    w_c = np.real(w_c[np.isreal(w_c)])
+    w_c = np.sort(w_c[w_c > 0.0])
+    with np.errstate(all="ignore"):  # |L| = 0 gives an infinite gain margin
+        gains = 1.0 / np.abs(response_180)
+    phases = np.remainder(np.angle(at(w_c), deg=True), 360.0) - 180.0
+    return gains, phases, w_180, w_c
+
+
+def loop_margins(loop: NamedSystem) -> Margins:
     """Return the gain, phase and delay margins of a SISO loop transfer function L.
 
-    Uses :func:`control.stability_margins` with ``returnall=True`` for the crossings, keeps
+    The crossings are :func:`crossing_frequencies`' (python-control's
+    ``stability_margins(loop, returnall=True)``, which the tests compare); keeps
     the gain-margin crossings that change the closed loop's stability (checked by
     eigenvalues at 0.999 and 1.001 times the crossing gain, within ±120 dB) and, among
     them, the nearest upward and downward ones; the smallest phase and delay margins.
 
     Parameters
     ----------
-    loop : control.StateSpace
+    loop : NamedSystem
         The SISO loop transfer function L (the loop broken at one point).
 
     Examples
@@ -96,20 +164,15 @@ def loop_margins(loop: ct.StateSpace) -> Margins:
     >>> round(m.gain_margin_db, 3), round(m.phase_margin_deg, 2)
     (6.021, 27.14)
     """
-    with warnings.catch_warnings():
-        # python-control warns on the NaN it uses internally for "no crossing"
-        warnings.simplefilter("ignore", RuntimeWarning)
-        gm, pm, _, w_pc, w_gc, _ = ct.stability_margins(loop, returnall=True)
-    gm, pm, w_pc, w_gc = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (gm, pm, w_pc, w_gc))
+    gm, pm, w_pc, w_gc = crossing_frequencies(loop)
     upper, lower, phase_w = math.inf, -math.inf, math.nan
-    state = isinstance(loop, ct.StateSpace)
     for k, w in zip(gm, w_pc, strict=False):
         if not (math.isfinite(k) and k > 0.0):
             continue
         k_db = 20.0 * math.log10(k)
         if abs(k_db) > GAIN_MARGIN_LIMIT_DB:
             continue
-        if state and _stable_with_gain(loop, 0.999 * k) == _stable_with_gain(loop, 1.001 * k):
+        if _stable_with_gain(loop, 0.999 * k) == _stable_with_gain(loop, 1.001 * k):
             continue  # the locus touches the axis and returns: not a stability boundary
         if k_db > 0.0 and k_db < upper:
             upper, phase_w = k_db, float(w)
@@ -155,7 +218,7 @@ def _window(modes: Modes, horizon: float) -> float:
     return max(horizon, 12.0 / max(slowest, 1e-9))
 
 
-def _subsystem(system: ct.StateSpace, input: str, output: str
+def _subsystem(system: NamedSystem, input: str, output: str
                ) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
     i = list(system.input_labels).index(input)
     o = list(system.output_labels).index(output)
@@ -175,7 +238,7 @@ def _refine_maximum(f, t: NDArray[np.float64], values: NDArray[np.float64]) -> t
     return float(t[i]), float(values[i])
 
 
-def step_metrics(closed_loop: ct.StateSpace, command: str, output: str,
+def step_metrics(closed_loop: NamedSystem, command: str, output: str,
                  horizon: float, modes: Modes | None = None) -> StepMetrics | None:
     """Rise and settling time, overshoot and peak of ``output`` after a unit step in
     ``command``; None for an unstable loop (or one whose output does not move).
@@ -186,7 +249,7 @@ def step_metrics(closed_loop: ct.StateSpace, command: str, output: str,
 
     Parameters
     ----------
-    closed_loop : control.StateSpace
+    closed_loop : NamedSystem
         The closed loop with named signals.
     command : str
         The command input (a unit step).
@@ -250,14 +313,14 @@ class Peak:
     time_s: float
 
 
-def peak_response(closed_loop: ct.StateSpace, input: str, output: str, step: float,
+def peak_response(closed_loop: NamedSystem, input: str, output: str, step: float,
                   horizon: float, modes: Modes | None = None) -> Peak | None:
     """The true peak of |output| after a step of size ``step`` in ``input``, over the
     whole response (until the slowest mode has decayed); None for an unstable loop.
 
     Parameters
     ----------
-    closed_loop : control.StateSpace
+    closed_loop : NamedSystem
         The closed loop with named signals.
     input, output : str
         The channel's signal names.
@@ -290,7 +353,7 @@ def peak_response(closed_loop: ct.StateSpace, input: str, output: str, step: flo
     return Peak(value, time)
 
 
-def bandwidth(closed_loop: ct.StateSpace, command: str, output: str,
+def bandwidth(closed_loop: NamedSystem, command: str, output: str,
               modes: Modes | None = None) -> float | None:
     """The −3 dB bandwidth of command → output: the lowest frequency where |T(jω)| falls
     to |T(0)|/√2 (rad/s); None for an unstable loop or one with T(0) = 0, inf if it never
@@ -298,7 +361,7 @@ def bandwidth(closed_loop: ct.StateSpace, command: str, output: str,
 
     Parameters
     ----------
-    closed_loop : control.StateSpace
+    closed_loop : NamedSystem
         The closed loop with named signals.
     command : str
         The command input.
@@ -337,12 +400,12 @@ def bandwidth(closed_loop: ct.StateSpace, command: str, output: str,
                                                 xtol=1e-12)))
 
 
-def dc_gain(system: ct.StateSpace, input: str, output: str) -> float:
+def dc_gain(system: NamedSystem, input: str, output: str) -> float:
     """Return the DC gain −C·A⁻¹·B + D from ``input`` to ``output`` (final-value theorem).
 
     Parameters
     ----------
-    system : control.StateSpace
+    system : NamedSystem
         A system with named signals.
     input, output : str
         The channel's signal names.
@@ -357,7 +420,7 @@ def dc_gain(system: ct.StateSpace, input: str, output: str) -> float:
     return float(c @ -np.linalg.solve(np.asarray(system.A, dtype=float), b) + d)
 
 
-def simulated_final_value(system: ct.StateSpace, input: str, output: str,
+def simulated_final_value(system: NamedSystem, input: str, output: str,
                           horizon: float) -> float:
     """Return ``output`` at t = ``horizon`` after a unit step in ``input`` from rest.
 
@@ -366,7 +429,7 @@ def simulated_final_value(system: ct.StateSpace, input: str, output: str,
 
     Parameters
     ----------
-    system : control.StateSpace
+    system : NamedSystem
         A system with named signals.
     input, output : str
         The channel's signal names.
@@ -389,12 +452,12 @@ def simulated_final_value(system: ct.StateSpace, input: str, output: str,
     return float(c @ state + d)
 
 
-def closed_loop_poles(system: ct.StateSpace) -> NDArray[np.complex128]:
+def closed_loop_poles(system: NamedSystem) -> NDArray[np.complex128]:
     """Return the closed-loop poles sorted by real part, rightmost last.
 
     Parameters
     ----------
-    system : control.StateSpace
+    system : NamedSystem
         A system with named signals.
 
     Examples
@@ -433,7 +496,7 @@ class LoopEvaluation:
     disturbance_peak: Peak | None
 
 
-def evaluate_loop(closed_loop: ct.StateSpace, opened: dict[str, ct.StateSpace], *,
+def evaluate_loop(closed_loop: NamedSystem, opened: dict[str, NamedSystem], *,
                   command: str, output: str, disturbance: str, command_step: float,
                   disturbance_step: float, horizon: float) -> LoopEvaluation:
     """Return poles, loop-at-a-time margins, step timing, bandwidth, errors and peak.

@@ -20,11 +20,11 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
 from numpy.typing import NDArray
 
 __all__ = ["CONDITION_LIMIT", "Modes", "decompose", "frequency_response", "modal_ise",
-           "modal_response", "modal_step", "step_response", "time_weighted_ise", "transfer"]
+           "modal_response", "modal_step", "step_response", "time_weighted_ise", "transfer",
+           "transfer_polynomials"]
 
 #: Largest condition number of V for which the modal sums are trusted.
 CONDITION_LIMIT = 1e8
@@ -201,10 +201,45 @@ def frequency_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
         return modal_response(_residues(modes, b, c), modes.eigenvalues, d, w)
     # polynomial form: the characteristic polynomials of A and A − b·c (eigenvalues, which
     # stay accurate where eigenvectors do not, e.g. two identical actuator lags)
-    n = modes.a.shape[0]
-    num, den = scipy.signal.ss2tf(modes.a, np.asarray(b, dtype=float).reshape(n, 1),
-                                  np.asarray(c, dtype=float).reshape(1, n), np.array([[d]]))
-    return np.asarray(np.polyval(num[0], 1j * w) / np.polyval(den, 1j * w))
+    num, den = transfer_polynomials(modes.a, b, c, d)
+    return np.asarray(np.polyval(num, 1j * w) / np.polyval(den, 1j * w))
+
+
+def transfer_polynomials(a: FloatArray, b: FloatArray, c: FloatArray, d: float
+                         ) -> tuple[FloatArray, FloatArray]:
+    """Numerator and denominator coefficients (highest power first) of c(sI − A)⁻¹b + d.
+
+    det(sI − A + b·c) = det(sI − A)·(1 + c(sI − A)⁻¹b) (the matrix determinant lemma), so
+    the numerator is det(sI − A + b·c) + (d − 1)·det(sI − A); both determinants are
+    characteristic polynomials, from eigenvalues (``numpy.poly``). The operations are those
+    of ``scipy.signal.ss2tf``, which python-control uses (the tests compare).
+
+    Parameters
+    ----------
+    a : (n, n) ndarray
+        State matrix.
+    b : (n,) ndarray
+        Input column.
+    c : (n,) ndarray
+        Output row.
+    d : float
+        Direct feedthrough.
+
+    Examples
+    --------
+    >>> num, den = transfer_polynomials(np.array([[-2.0]]), np.array([1.0]), np.array([3.0]),
+    ...                                 1.0)   # 3/(s + 2) + 1 = (s + 5)/(s + 2)
+    >>> num.tolist(), den.tolist()
+    ([1.0, 5.0], [1.0, 2.0])
+    """
+    a = np.asarray(a, dtype=float)
+    n = a.shape[0]
+    if n == 0:
+        return np.array([float(d)]), np.ones(1)
+    b = np.asarray(b, dtype=float).reshape(n, 1)
+    c = np.asarray(c, dtype=float).reshape(1, n)
+    den = np.poly(a)
+    return np.poly(a - b @ c) + (float(d) - 1.0) * den, den
 
 
 def _decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:

@@ -54,8 +54,9 @@ def run(args: argparse.Namespace) -> int:
         The arguments parsed by the parser that :func:`register` adds.
     """
     from smallpert.analysis.closed_loop.evaluation import LOOP_NAMES, loop_family, loop_inputs
+    from smallpert.analysis.closed_loop.system import from_linear_model
     from smallpert.analysis.errors import SmallpertError
-    from smallpert.analysis.linear.statespace import lateral_statespace, longitudinal_statespace
+    from smallpert.analysis.linear.statespace import lateral_model, longitudinal_model
     from smallpert.analysis.output import check_output_directory
     from smallpert.analysis.reports.control_report import build_report, summary_lines, write_report
 
@@ -93,9 +94,9 @@ def run(args: argparse.Namespace) -> int:
                              + "; ".join(f"{k}: {v}" for k, v in skipped.items()) + ")")
     models = {}
     if available["longitudinal"]:
-        models["longitudinal"] = longitudinal_statespace(condition)
+        models["longitudinal"] = from_linear_model(longitudinal_model(condition))
     if available["lateral"]:
-        models["lateral"] = lateral_statespace(condition, extended=True)
+        models["lateral"] = from_linear_model(lateral_model(condition, extended=True))
 
     show = not args.quiet and sys.stderr.isatty()
 

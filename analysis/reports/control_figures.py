@@ -81,16 +81,29 @@ def closed_loop_response(loop: Any, case: str, points: int = 1201
     >>> round(float(y[-1] / loop.command_step), 3)  # integral action: no steady error
     1.0
     """
-    import control as ct
+    import scipy.linalg
 
     source, _, error = case.partition(" ")
     signal = f"{loop.output}_error" if error else loop.output
     given = loop.command if source == "command" else loop.disturbance
     size = loop.command_step if source == "command" else loop.disturbance_step
     time = np.linspace(0.0, loop.horizon, points)
-    response = ct.forced_response(loop.closed[signal, given], timepts=time,
-                                  inputs=size * np.ones_like(time))
-    return time, np.squeeze(response.outputs)
+    path = loop.closed[signal, given]
+    a, b, c, d = path.A, path.B[:, 0], path.C[0], float(path.D[0, 0])
+    n = a.shape[0]
+    # a constant input over each step: x_{k+1} = Φ·x_k + Γ·u exactly, with Φ and Γ from the
+    # exponential of [[A, b], [0, 0]]·Δt (the zero-order-hold equivalent: Franklin, Powell &
+    # Workman, *Digital Control of Dynamic Systems*, 1998, ch. 4)
+    augmented = np.zeros((n + 1, n + 1))
+    augmented[:n, :n], augmented[:n, n] = a, b
+    step = scipy.linalg.expm(augmented * (time[1] - time[0]))
+    phi, gamma = step[:n, :n], step[:n, n] * size
+    x = np.zeros(n)
+    response = np.empty(time.size)
+    for k in range(time.size):
+        response[k] = c @ x + d * size
+        x = phi @ x + gamma
+    return time, response
 
 
 def _panel(axis: Any, loop: Any, key: str, curves: Sequence[tuple[str, str, str]]) -> None:

@@ -17,8 +17,6 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-import control as ct
-
 from smallpert.analysis.closed_loop.channels import ACTUATOR_LAGS, CHANNELS
 from smallpert.analysis.closed_loop.design import design_settings
 from smallpert.analysis.closed_loop.evaluation import (
@@ -112,7 +110,7 @@ def report_figures(loops: Sequence[DesignedLoop]) -> list[Figure]:
             for name, title, figure in closed_loop_figures(loops)]
 
 
-def build_report(models: Mapping[str, ct.StateSpace], names: Sequence[str] | None, *,
+def build_report(models: Mapping[str, Any], names: Sequence[str] | None, *,
                  aircraft: str, condition: str, skipped: Mapping[str, str] | None = None,
                  workers: int | None = None, progress: Progress | None = None
                  ) -> tuple[dict[str, Any], list[DesignedLoop]]:
