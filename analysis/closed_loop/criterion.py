@@ -282,7 +282,10 @@ class Compact:
         object.__setattr__(self, "_flat_base", np.concatenate([m.ravel() for m in self.base]))
         object.__setattr__(self, "_flat_slopes", np.hstack(
             [s.reshape(s.shape[0], -1) for s in self.slopes]))
-        object.__setattr__(self, "_splits", np.cumsum([m.size for m in self.base])[:-1])
+        ends = np.cumsum([m.size for m in self.base]).tolist()
+        object.__setattr__(self, "_parts", tuple(
+            (start, end, m.shape) for start, end, m in zip([0, *ends[:-1]], ends, self.base,
+                                                           strict=True)))
 
     def at(self, g: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
         """Return (A, B, C, D) at gains ``g``.
@@ -294,8 +297,8 @@ class Compact:
         """
         step = np.asarray(g, dtype=float) - self.origin
         flat = self._flat_base + step @ self._flat_slopes  # type: ignore[attr-defined]
-        parts = np.split(flat, self._splits)  # type: ignore[attr-defined]
-        return tuple(p.reshape(m.shape) for p, m in zip(parts, self.base, strict=True))
+        return tuple(flat[start:end].reshape(shape)
+                     for start, end, shape in self._parts)  # type: ignore[attr-defined]
 
 
 @dataclass(frozen=True)

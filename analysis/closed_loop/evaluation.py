@@ -277,9 +277,13 @@ def design_loops(models: Mapping[str, NamedSystem], names: Sequence[str] | None 
     groups: dict[Any, list[str]] = {}
     for name in names:
         groups.setdefault(_group_key(name), []).append(name)
-    # longest first, so that the pool does not end waiting for one late big group
-    ordered = sorted(groups.values(), key=lambda g: -sum(
-        len(get_channel(n).feedbacks) if not _lqr_spec(n) else 0.5 for n in g))
+    # longest first, so that the pool does not end waiting for one late big group: first
+    # the groups with a loop whose structure is known to miss a requirement (its design
+    # runs the global stage, the costliest: a quarter of the command's design time for
+    # phi_rudder alone), then by the number of feedbacks to design
+    ordered = sorted(groups.values(), key=lambda g: (
+        not any(get_channel(n).limitation for n in g if not _lqr_spec(n)),
+        -sum(len(get_channel(n).feedbacks) if not _lqr_spec(n) else 0.5 for n in g)))
     count = _workers(workers, len(ordered))
     done: dict[str, DesignedLoop] = {}
 

@@ -122,9 +122,9 @@ def crossing_frequencies(loop: NamedSystem) -> tuple[NDArray[np.float64], ...]:
     def at(w: NDArray[np.float64]) -> NDArray[np.complex128]:
         s = np.atleast_1d(1j * w).astype(complex)
         with np.errstate(all="ignore"):  # a pole on the axis gives inf: no margin there
-            return np.polyval(num, s) / np.polyval(den, s)
+            return np.polyval(num, s) / np.polyval(den, s)  # type: ignore[return-value]
 
-    imaginary = np.polysub(np.polymul(num_iw.imag, den_iw.real),
+    imaginary = np.polysub(np.polymul(num_iw.imag, den_iw.real),  # type: ignore[var-annotated]
                            np.polymul(num_iw.real, den_iw.imag))
     w_180 = np.roots(imaginary)
     w_180 = np.real(w_180[np.isreal(w_180)])

@@ -14,6 +14,7 @@ x_ss = −A⁻¹b, so y(t) = y_ss − Σ_k q_k e^{λ_k t}, q_k = (c v_k)(w_k x_s
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -42,7 +43,7 @@ class Modes:
     inverse: ComplexArray
     reliable: bool
 
-    @property
+    @functools.cached_property
     def abscissa(self) -> float:
         """Largest real part of the eigenvalues, 1/s."""
         return float(np.max(self.eigenvalues.real)) if self.eigenvalues.size else -math.inf
@@ -72,8 +73,9 @@ def decompose(a: FloatArray) -> Modes:
         inverse = np.linalg.inv(vectors)
     except np.linalg.LinAlgError:
         inverse = np.full_like(vectors, np.nan)
-    # 1-norm condition number (cheap; within a factor n of the 2-norm one)
-    condition = np.linalg.norm(vectors, 1) * np.linalg.norm(inverse, 1)
+    # 1-norm condition number (cheap; within a factor n of the 2-norm one): the largest
+    # column sum of |V| times that of |V⁻¹|, as numpy.linalg.norm(·, 1) computes it
+    condition = np.abs(vectors).sum(axis=0).max() * np.abs(inverse).sum(axis=0).max()
     reliable = bool(np.isfinite(condition) and condition < CONDITION_LIMIT)
     return Modes(a, eigenvalues.astype(complex), vectors.astype(complex),
                  inverse.astype(complex), reliable)
@@ -239,7 +241,7 @@ def transfer_polynomials(a: FloatArray, b: FloatArray, c: FloatArray, d: float
     b = np.asarray(b, dtype=float).reshape(n, 1)
     c = np.asarray(c, dtype=float).reshape(1, n)
     den = np.poly(a)
-    return np.poly(a - b @ c) + (float(d) - 1.0) * den, den
+    return np.poly(a - b @ c) + (float(d) - 1.0) * den, den  # type: ignore[return-value]
 
 
 def _decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
