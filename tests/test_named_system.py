@@ -172,3 +172,28 @@ def test_the_command_imports_neither_python_control_nor_scipy_signal():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
     assert out.strip().splitlines()[-1] == "[]"
+
+
+def test_decompositions_are_numpys_eig_and_inv_bit_for_bit():
+    # modal._eig and _inv call numpy.linalg's own LAPACK gufuncs without its per-call
+    # checks: the same arrays to the last bit (dtype too: real where every eigenvalue is
+    # real), on every designed loop's closed and opened state matrices and two small cases;
+    # numpy's LinAlgError for a singular V.
+    from smallpert.analysis.closed_loop.modal import _eig, _inv
+
+    matrices = [np.array([[-1.0, 2.0], [0.0, -3.0]]),  # real eigenvalues
+                np.array([[0.0, 1.0], [-4.0, -0.4]])]  # a complex pair
+    for loop in fc1_loops().values():
+        if loop.closed is not None:
+            matrices += [loop.closed.A] + [g.A for g in loop.opened.values()]
+    assert len(matrices) > 20
+    for a in matrices:
+        ours, theirs = _eig(a), np.linalg.eig(a)
+        for mine, reference in zip(ours, theirs, strict=True):
+            assert mine.dtype == reference.dtype
+            np.testing.assert_array_equal(mine, reference)
+        np.testing.assert_array_equal(_inv(ours[1]), np.linalg.inv(theirs[1]))
+    with pytest.raises(np.linalg.LinAlgError, match="Singular matrix"):
+        _inv(np.zeros((2, 2)))
+    with pytest.raises(np.linalg.LinAlgError):
+        np.linalg.inv(np.zeros((2, 2)))

@@ -143,7 +143,6 @@ def crossings(response: NDArray[np.complex128], w: NDArray[np.float64],
         L at any frequencies (ndarray -> complex ndarray), to refine each crossing.
     """
     upper, lower, pm = math.inf, -math.inf, math.inf
-    log_w = np.log(w)
 
     def margin_db(value: complex) -> float | None:
         # a crossing further out than 10⁶ is the ω → 0 asymptote of an integrating loop
@@ -176,6 +175,7 @@ def crossings(response: NDArray[np.complex128], w: NDArray[np.float64],
                 if value <= min(v for v, _ in rough_pm) + 2.0]
     if not pending:
         return upper, lower, pm
+    log_w = _DESIGN_LOG_W if w is DESIGN_SWEEP else np.log(w)
     values = [mag if phase else im for phase, _ in pending]
     indices = np.array([index for _, index in pending])
     v0 = np.array([v[i] for v, i in zip(values, indices, strict=True)])
@@ -317,6 +317,9 @@ class Problem:
 #: shallow dip of |T| below −3 dB) of its bandwidth estimate.
 DESIGN_SWEEP = np.logspace(-3.0, 2.5, 160)
 BANDWIDTH_SWEEP = np.logspace(-3.0, 2.5, 481)
+# jω and ln ω of the design sweep, which every candidate's margins use
+_DESIGN_JW = 1j * DESIGN_SWEEP[:, None]
+_DESIGN_LOG_W = np.log(DESIGN_SWEEP)
 
 
 @dataclass(frozen=True)
@@ -397,7 +400,7 @@ def _modal_responses(modes: Modes, b: NDArray[np.float64], c: NDArray[np.float64
         # the error after each step: e(t) = Σ r_k e^{λ_k t}, r = −(c_err·V)∘(V⁻¹·x_ss)
         r = -(cv[0][:, None] * wx)
         criterion = modal_ise(r[:, 0], lam) + problem.ratio**2 * modal_ise(r[:, 1], lam)
-    resolvent = 1.0 / (1j * DESIGN_SWEEP[:, None] - lam)
+    resolvent = 1.0 / (_DESIGN_JW - lam)
     margins = []
     for k in range(2, 2 + problem.breaks):
         residues = cv[k] * wb[:, k]

@@ -18,9 +18,11 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.linalg
+from numpy.linalg import _umath_linalg  # the LAPACK gufuncs numpy.linalg wraps (see _eig)
 from numpy.typing import NDArray
 
 __all__ = ["CONDITION_LIMIT", "Modes", "decompose", "frequency_response", "modal_ise",
@@ -49,6 +51,36 @@ class Modes:
         return float(np.max(self.eigenvalues.real)) if self.eigenvalues.size else -math.inf
 
 
+def _eig(a: FloatArray) -> tuple[NDArray[Any], NDArray[Any]]:
+    """``numpy.linalg.eig(a)`` of a finite real square ``a``, step for step, less its
+    per-call checks: the same LAPACK gufunc, the same real result where every eigenvalue
+    is real, LinAlgError where LAPACK does not converge. The design decomposes thousands
+    of small matrices, and numpy's error-state handler with a callback costs as much as
+    the decomposition itself (the tests compare the two on every designed loop)."""
+    if a.shape[0] == 0:
+        return tuple(np.linalg.eig(a))  # type: ignore[return-value]
+    # numpy.linalg.eig calls back on LAPACK's failure (the invalid flag, which the gufunc
+    # sets on failure and clears on success); "raise" is that signal without the callback
+    with np.errstate(invalid="raise", over="ignore", divide="ignore", under="ignore"):
+        try:
+            w, v = _umath_linalg.eig(a, signature="d->DD")
+        except FloatingPointError:
+            raise np.linalg.LinAlgError("Eigenvalues did not converge") from None
+    if all(w.imag == 0.0):
+        return w.real, v.real
+    return w, v
+
+
+def _inv(v: NDArray[Any]) -> NDArray[Any]:
+    """``numpy.linalg.inv(v)``, as :func:`_eig` is numpy's eig: LinAlgError if singular."""
+    signature = "D->D" if np.iscomplexobj(v) else "d->d"
+    with np.errstate(invalid="raise", over="ignore", divide="ignore", under="ignore"):
+        try:
+            return _umath_linalg.inv(v, signature=signature)
+        except FloatingPointError:
+            raise np.linalg.LinAlgError("Singular matrix") from None
+
+
 def decompose(a: FloatArray) -> Modes:
     """Eigen-decomposition of ``a``; ``reliable`` is False for an ill-conditioned V.
 
@@ -64,21 +96,21 @@ def decompose(a: FloatArray) -> Modes:
     ([-2.0, -1.0], True)
     """
     a = np.asarray(a, dtype=float)
-    if not np.all(np.isfinite(a)):
+    if not np.isfinite(a).all():
         empty = np.full(a.shape[0], np.nan + 0j)
         return Modes(a, empty, np.eye(a.shape[0], dtype=complex),
                      np.eye(a.shape[0], dtype=complex), False)
-    eigenvalues, vectors = np.linalg.eig(a)
+    eigenvalues, vectors = _eig(a)
     try:
-        inverse = np.linalg.inv(vectors)
+        inverse = _inv(vectors)
     except np.linalg.LinAlgError:
         inverse = np.full_like(vectors, np.nan)
     # 1-norm condition number (cheap; within a factor n of the 2-norm one): the largest
     # column sum of |V| times that of |V⁻¹|, as numpy.linalg.norm(·, 1) computes it
     condition = np.abs(vectors).sum(axis=0).max() * np.abs(inverse).sum(axis=0).max()
     reliable = bool(np.isfinite(condition) and condition < CONDITION_LIMIT)
-    return Modes(a, eigenvalues.astype(complex), vectors.astype(complex),
-                 inverse.astype(complex), reliable)
+    return Modes(a, eigenvalues.astype(complex, copy=False), vectors.astype(complex, copy=False),
+                 inverse.astype(complex, copy=False), reliable)
 
 
 def _residues(modes: Modes, b: FloatArray, c: FloatArray) -> ComplexArray:
@@ -250,6 +282,8 @@ def _decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
     operation on them a hundredfold, and they are below any double's resolution of y."""
     exponent = np.outer(t, eigenvalues)
     gone = exponent.real < -200.0
+    if not gone.any():
+        return np.exp(exponent)
     exponent[gone] = 0.0
     decays = np.exp(exponent)
     decays[gone] = 0.0
