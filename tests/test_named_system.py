@@ -145,20 +145,28 @@ def test_indexing_dc_gain_and_summing_junction_are_python_controls():
 
 
 def test_figure_responses_are_python_controls_forced_response():
-    # The figures' step responses by the exact discretisation of a constant input against
-    # control.forced_response on the same loop (1e-9 of the peak: both are exact for a
-    # constant input, up to the rounding of the matrix exponential's powers).
+    # The figures' step responses take control.forced_response's own steps (first-order
+    # hold, the same block exponential and products), so the arrays are its arrays to the
+    # last bit (the figures the same to the pixel); and, an independent route, the modal
+    # step response of the same path (eigenvectors, no time stepping) to 1e-9 of the peak.
+    from smallpert.analysis.closed_loop.modal import decompose, step_response
     from smallpert.analysis.reports.control_figures import closed_loop_response
 
-    loop = fc1_loops()["theta_elevator"]
-    for case in ("command", "disturbance", "disturbance error"):
-        t, y = closed_loop_response(loop, case)
-        signal = f"{loop.output}_error" if case.endswith("error") else loop.output
-        given = loop.disturbance if case.startswith("disturbance") else loop.command
-        size = loop.disturbance_step if case.startswith("disturbance") else loop.command_step
-        theirs = np.squeeze(ct.forced_response(to_control(loop.closed[signal, given]),
-                                               timepts=t, inputs=size * np.ones_like(t)).outputs)
-        np.testing.assert_allclose(y, theirs, rtol=0.0, atol=1e-9 * np.max(np.abs(theirs)))
+    for name in ("theta_elevator", "phi_rudder_inner_yaw_rate", "lqr_heading"):
+        loop = fc1_loops()[name]
+        for case in ("command", "disturbance", "disturbance error"):
+            t, y = closed_loop_response(loop, case)
+            signal = f"{loop.output}_error" if case.endswith("error") else loop.output
+            given = loop.disturbance if case.startswith("disturbance") else loop.command
+            size = (loop.disturbance_step if case.startswith("disturbance")
+                    else loop.command_step)
+            path = loop.closed[signal, given]
+            theirs = np.squeeze(ct.forced_response(to_control(path), timepts=t,
+                                                   inputs=size * np.ones_like(t)).outputs)
+            np.testing.assert_array_equal(y, theirs)
+            modal = size * step_response(decompose(path.A), path.B[:, 0], path.C[0],
+                                         float(path.D[0, 0]), t)
+            np.testing.assert_allclose(y, modal, rtol=0.0, atol=1e-9 * np.max(np.abs(y)))
 
 
 def test_the_command_imports_neither_python_control_nor_scipy_signal():

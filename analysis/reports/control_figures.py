@@ -89,21 +89,24 @@ def closed_loop_response(loop: Any, case: str, points: int = 1201
     size = loop.command_step if source == "command" else loop.disturbance_step
     time = np.linspace(0.0, loop.horizon, points)
     path = loop.closed[signal, given]
-    a, b, c, d = path.A, path.B[:, 0], path.C[0], float(path.D[0, 0])
+    a, b, c, d = path.A, path.B, path.C, path.D
     n = a.shape[0]
-    # a constant input over each step: x_{k+1} = Φ·x_k + Γ·u exactly, with Φ and Γ from the
-    # exponential of [[A, b], [0, 0]]·Δt (the zero-order-hold equivalent: Franklin, Powell &
-    # Workman, *Digital Control of Dynamic Systems*, 1998, ch. 4)
-    augmented = np.zeros((n + 1, n + 1))
-    augmented[:n, :n], augmented[:n, n] = a, b
-    step = scipy.linalg.expm(augmented * (time[1] - time[0]))
-    phi, gamma = step[:n, :n], step[:n, n] * size
-    x = np.zeros(n)
-    response = np.empty(time.size)
-    for k in range(time.size):
-        response[k] = c @ x + d * size
-        x = phi @ x + gamma
-    return time, response
+    inputs = size * np.ones((1, points))
+    # python-control's forced_response, step for step (its figures, to the last pixel,
+    # without its import): the input interpolated linearly between samples (first-order
+    # hold, exact for this constant step), x_{k+1} = A_d·x_k + B_d0·u_k + B_d1·u_{k+1} with
+    # A_d, B_d0, B_d1 from the exponential of [[A, B, 0], [0, 0, I], [0, 0, 0]]·Δt
+    # (Franklin, Powell & Workman, *Digital Control of Dynamic Systems*, 1998, ch. 4)
+    dt = (time[-1] - time[0]) / (points - 1)
+    expm = scipy.linalg.expm(np.block([[a * dt, b * dt, np.zeros((n, 1))],
+                                       [np.zeros((1, n + 1)), np.identity(1)],
+                                       [np.zeros((1, n + 2))]]))
+    ad, bd1 = expm[:n, :n], expm[:n, n + 1:]
+    bd0 = expm[:n, n:n + 1] - bd1
+    states = np.zeros((n, points))
+    for k in range(1, points):
+        states[:, k] = ad @ states[:, k - 1] + bd0 @ inputs[:, k - 1] + bd1 @ inputs[:, k]
+    return time, np.squeeze(c @ states + d @ inputs)
 
 
 def _panel(axis: Any, loop: Any, key: str, curves: Sequence[tuple[str, str, str]]) -> None:
