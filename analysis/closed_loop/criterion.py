@@ -17,7 +17,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
@@ -34,6 +33,7 @@ from smallpert.analysis.closed_loop.modal import (
     transfer,
 )
 from smallpert.analysis.closed_loop.requirements import Requirements
+from smallpert.analysis.closed_loop.system import NamedSystem
 
 __all__ = ["BANDWIDTH_SWEEP", "DESIGN_SWEEP", "MARGIN_PENALTY", "PERFORMANCE_PENALTY",
            "STABILITY_BARRIER", "SWEEP", "UNSTABLE_COST", "AffineSystem", "Compact",
@@ -94,21 +94,22 @@ class AffineSystem:
                      for i, m in enumerate(self.matrices))
 
 
-def affine_system(build: Callable[[NDArray[np.float64]], ct.StateSpace],
+def affine_system(build: Callable[[NDArray[np.float64]], NamedSystem],
                   origin: NDArray[np.float64]) -> AffineSystem:
     """Sample ``build`` at ``origin`` and at ``origin + e_k`` to get an affine model.
 
     Parameters
     ----------
     build : callable
-        Gains (ndarray) -> the closed loop as a ``control.StateSpace``; affine in the gains.
+        Gains (ndarray) -> the closed loop as a ``NamedSystem``; affine in the gains.
     origin : ndarray
         The gains at which the model is sampled.
 
     Examples
     --------
-    >>> import control as ct, numpy as np
-    >>> aff = affine_system(lambda g: ct.ss([[-g[0]]], [[1.0]], [[1.0]], 0), np.array([1.0]))
+    >>> import numpy as np
+    >>> aff = affine_system(lambda g: NamedSystem([[-g[0]]], [[1.0]], [[1.0]], 0, inputs=["u"],
+    ...                                           outputs=["y"]), np.array([1.0]))
     >>> float(aff.at(np.array([3.0]))[0][0, 0])
     -3.0
     """
@@ -142,7 +143,6 @@ def crossings(response: NDArray[np.complex128], w: NDArray[np.float64],
         L at any frequencies (ndarray -> complex ndarray), to refine each crossing.
     """
     upper, lower, pm = math.inf, -math.inf, math.inf
-    log_w = np.log(w)
 
     def margin_db(value: complex) -> float | None:
         # a crossing further out than 10⁶ is the ω → 0 asymptote of an integrating loop
@@ -175,6 +175,7 @@ def crossings(response: NDArray[np.complex128], w: NDArray[np.float64],
                 if value <= min(v for v, _ in rough_pm) + 2.0]
     if not pending:
         return upper, lower, pm
+    log_w = _DESIGN_LOG_W if w is DESIGN_SWEEP else np.log(w)
     values = [mag if phase else im for phase, _ in pending]
     indices = np.array([index for _, index in pending])
     v0 = np.array([v[i] for v, i in zip(values, indices, strict=True)])
@@ -281,7 +282,10 @@ class Compact:
         object.__setattr__(self, "_flat_base", np.concatenate([m.ravel() for m in self.base]))
         object.__setattr__(self, "_flat_slopes", np.hstack(
             [s.reshape(s.shape[0], -1) for s in self.slopes]))
-        object.__setattr__(self, "_splits", np.cumsum([m.size for m in self.base])[:-1])
+        ends = np.cumsum([m.size for m in self.base]).tolist()
+        object.__setattr__(self, "_parts", tuple(
+            (start, end, m.shape) for start, end, m in zip([0, *ends[:-1]], ends, self.base,
+                                                           strict=True)))
 
     def at(self, g: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
         """Return (A, B, C, D) at gains ``g``.
@@ -293,8 +297,8 @@ class Compact:
         """
         step = np.asarray(g, dtype=float) - self.origin
         flat = self._flat_base + step @ self._flat_slopes  # type: ignore[attr-defined]
-        parts = np.split(flat, self._splits)  # type: ignore[attr-defined]
-        return tuple(p.reshape(m.shape) for p, m in zip(parts, self.base, strict=True))
+        return tuple(flat[start:end].reshape(shape)
+                     for start, end, shape in self._parts)  # type: ignore[attr-defined]
 
 
 @dataclass(frozen=True)
@@ -313,6 +317,9 @@ class Problem:
 #: shallow dip of |T| below −3 dB) of its bandwidth estimate.
 DESIGN_SWEEP = np.logspace(-3.0, 2.5, 160)
 BANDWIDTH_SWEEP = np.logspace(-3.0, 2.5, 481)
+# jω and ln ω of the design sweep, which every candidate's margins use
+_DESIGN_JW = 1j * DESIGN_SWEEP[:, None]
+_DESIGN_LOG_W = np.log(DESIGN_SWEEP)
 
 
 @dataclass(frozen=True)
@@ -393,7 +400,7 @@ def _modal_responses(modes: Modes, b: NDArray[np.float64], c: NDArray[np.float64
         # the error after each step: e(t) = Σ r_k e^{λ_k t}, r = −(c_err·V)∘(V⁻¹·x_ss)
         r = -(cv[0][:, None] * wx)
         criterion = modal_ise(r[:, 0], lam) + problem.ratio**2 * modal_ise(r[:, 1], lam)
-    resolvent = 1.0 / (1j * DESIGN_SWEEP[:, None] - lam)
+    resolvent = 1.0 / (_DESIGN_JW - lam)
     margins = []
     for k in range(2, 2 + problem.breaks):
         residues = cv[k] * wb[:, k]

@@ -14,17 +14,20 @@ x_ss = −A⁻¹b, so y(t) = y_ss − Σ_k q_k e^{λ_k t}, q_k = (c v_k)(w_k x_s
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
+from numpy.linalg import _umath_linalg  # the LAPACK gufuncs numpy.linalg wraps (see _eig)
 from numpy.typing import NDArray
 
 __all__ = ["CONDITION_LIMIT", "Modes", "decompose", "frequency_response", "modal_ise",
-           "modal_response", "modal_step", "step_response", "time_weighted_ise", "transfer"]
+           "modal_response", "modal_step", "step_response", "time_weighted_ise", "transfer",
+           "transfer_polynomials"]
 
 #: Largest condition number of V for which the modal sums are trusted.
 CONDITION_LIMIT = 1e8
@@ -42,10 +45,40 @@ class Modes:
     inverse: ComplexArray
     reliable: bool
 
-    @property
+    @functools.cached_property
     def abscissa(self) -> float:
         """Largest real part of the eigenvalues, 1/s."""
         return float(np.max(self.eigenvalues.real)) if self.eigenvalues.size else -math.inf
+
+
+def _eig(a: FloatArray) -> tuple[NDArray[Any], NDArray[Any]]:
+    """``numpy.linalg.eig(a)`` of a finite real square ``a``, step for step, less its
+    per-call checks: the same LAPACK gufunc, the same real result where every eigenvalue
+    is real, LinAlgError where LAPACK does not converge. The design decomposes thousands
+    of small matrices, and numpy's error-state handler with a callback costs as much as
+    the decomposition itself (the tests compare the two on every designed loop)."""
+    if a.shape[0] == 0:
+        return tuple(np.linalg.eig(a))  # type: ignore[return-value]
+    # numpy.linalg.eig calls back on LAPACK's failure (the invalid flag, which the gufunc
+    # sets on failure and clears on success); "raise" is that signal without the callback
+    with np.errstate(invalid="raise", over="ignore", divide="ignore", under="ignore"):
+        try:
+            w, v = _umath_linalg.eig(a, signature="d->DD")
+        except FloatingPointError:
+            raise np.linalg.LinAlgError("Eigenvalues did not converge") from None
+    if all(w.imag == 0.0):
+        return w.real, v.real
+    return w, v
+
+
+def _inv(v: NDArray[Any]) -> NDArray[Any]:
+    """``numpy.linalg.inv(v)``, as :func:`_eig` is numpy's eig: LinAlgError if singular."""
+    signature = "D->D" if np.iscomplexobj(v) else "d->d"
+    with np.errstate(invalid="raise", over="ignore", divide="ignore", under="ignore"):
+        try:
+            return _umath_linalg.inv(v, signature=signature)
+        except FloatingPointError:
+            raise np.linalg.LinAlgError("Singular matrix") from None
 
 
 def decompose(a: FloatArray) -> Modes:
@@ -63,20 +96,21 @@ def decompose(a: FloatArray) -> Modes:
     ([-2.0, -1.0], True)
     """
     a = np.asarray(a, dtype=float)
-    if not np.all(np.isfinite(a)):
+    if not np.isfinite(a).all():
         empty = np.full(a.shape[0], np.nan + 0j)
         return Modes(a, empty, np.eye(a.shape[0], dtype=complex),
                      np.eye(a.shape[0], dtype=complex), False)
-    eigenvalues, vectors = np.linalg.eig(a)
+    eigenvalues, vectors = _eig(a)
     try:
-        inverse = np.linalg.inv(vectors)
+        inverse = _inv(vectors)
     except np.linalg.LinAlgError:
         inverse = np.full_like(vectors, np.nan)
-    # 1-norm condition number (cheap; within a factor n of the 2-norm one)
-    condition = np.linalg.norm(vectors, 1) * np.linalg.norm(inverse, 1)
+    # 1-norm condition number (cheap; within a factor n of the 2-norm one): the largest
+    # column sum of |V| times that of |V⁻¹|, as numpy.linalg.norm(·, 1) computes it
+    condition = np.abs(vectors).sum(axis=0).max() * np.abs(inverse).sum(axis=0).max()
     reliable = bool(np.isfinite(condition) and condition < CONDITION_LIMIT)
-    return Modes(a, eigenvalues.astype(complex), vectors.astype(complex),
-                 inverse.astype(complex), reliable)
+    return Modes(a, eigenvalues.astype(complex, copy=False), vectors.astype(complex, copy=False),
+                 inverse.astype(complex, copy=False), reliable)
 
 
 def _residues(modes: Modes, b: FloatArray, c: FloatArray) -> ComplexArray:
@@ -201,10 +235,45 @@ def frequency_response(modes: Modes, b: FloatArray, c: FloatArray, d: float,
         return modal_response(_residues(modes, b, c), modes.eigenvalues, d, w)
     # polynomial form: the characteristic polynomials of A and A − b·c (eigenvalues, which
     # stay accurate where eigenvectors do not, e.g. two identical actuator lags)
-    n = modes.a.shape[0]
-    num, den = scipy.signal.ss2tf(modes.a, np.asarray(b, dtype=float).reshape(n, 1),
-                                  np.asarray(c, dtype=float).reshape(1, n), np.array([[d]]))
-    return np.asarray(np.polyval(num[0], 1j * w) / np.polyval(den, 1j * w))
+    num, den = transfer_polynomials(modes.a, b, c, d)
+    return np.asarray(np.polyval(num, 1j * w) / np.polyval(den, 1j * w))
+
+
+def transfer_polynomials(a: FloatArray, b: FloatArray, c: FloatArray, d: float
+                         ) -> tuple[FloatArray, FloatArray]:
+    """Numerator and denominator coefficients (highest power first) of c(sI − A)⁻¹b + d.
+
+    det(sI − A + b·c) = det(sI − A)·(1 + c(sI − A)⁻¹b) (the matrix determinant lemma), so
+    the numerator is det(sI − A + b·c) + (d − 1)·det(sI − A); both determinants are
+    characteristic polynomials, from eigenvalues (``numpy.poly``). The operations are those
+    of ``scipy.signal.ss2tf``, which python-control uses (the tests compare).
+
+    Parameters
+    ----------
+    a : (n, n) ndarray
+        State matrix.
+    b : (n,) ndarray
+        Input column.
+    c : (n,) ndarray
+        Output row.
+    d : float
+        Direct feedthrough.
+
+    Examples
+    --------
+    >>> num, den = transfer_polynomials(np.array([[-2.0]]), np.array([1.0]), np.array([3.0]),
+    ...                                 1.0)   # 3/(s + 2) + 1 = (s + 5)/(s + 2)
+    >>> num.tolist(), den.tolist()
+    ([1.0, 5.0], [1.0, 2.0])
+    """
+    a = np.asarray(a, dtype=float)
+    n = a.shape[0]
+    if n == 0:
+        return np.array([float(d)]), np.ones(1)
+    b = np.asarray(b, dtype=float).reshape(n, 1)
+    c = np.asarray(c, dtype=float).reshape(1, n)
+    den = np.poly(a)
+    return np.poly(a - b @ c) + (float(d) - 1.0) * den, den  # type: ignore[return-value]
 
 
 def _decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
@@ -213,6 +282,8 @@ def _decays(t: FloatArray, eigenvalues: ComplexArray) -> ComplexArray:
     operation on them a hundredfold, and they are below any double's resolution of y."""
     exponent = np.outer(t, eigenvalues)
     gone = exponent.real < -200.0
+    if not gone.any():
+        return np.exp(exponent)
     exponent[gone] = 0.0
     decays = np.exp(exponent)
     decays[gone] = 0.0

@@ -81,16 +81,32 @@ def closed_loop_response(loop: Any, case: str, points: int = 1201
     >>> round(float(y[-1] / loop.command_step), 3)  # integral action: no steady error
     1.0
     """
-    import control as ct
+    import scipy.linalg
 
     source, _, error = case.partition(" ")
     signal = f"{loop.output}_error" if error else loop.output
     given = loop.command if source == "command" else loop.disturbance
     size = loop.command_step if source == "command" else loop.disturbance_step
     time = np.linspace(0.0, loop.horizon, points)
-    response = ct.forced_response(loop.closed[signal, given], timepts=time,
-                                  inputs=size * np.ones_like(time))
-    return time, np.squeeze(response.outputs)
+    path = loop.closed[signal, given]
+    a, b, c, d = path.A, path.B, path.C, path.D
+    n = a.shape[0]
+    inputs = size * np.ones((1, points))
+    # python-control's forced_response, step for step (its figures, to the last pixel,
+    # without its import): the input interpolated linearly between samples (first-order
+    # hold, exact for this constant step), x_{k+1} = A_d·x_k + B_d0·u_k + B_d1·u_{k+1} with
+    # A_d, B_d0, B_d1 from the exponential of [[A, B, 0], [0, 0, I], [0, 0, 0]]·Δt
+    # (Franklin, Powell & Workman, *Digital Control of Dynamic Systems*, 1998, ch. 4)
+    dt = (time[-1] - time[0]) / (points - 1)
+    expm = scipy.linalg.expm(np.block([[a * dt, b * dt, np.zeros((n, 1))],
+                                       [np.zeros((1, n + 1)), np.identity(1)],
+                                       [np.zeros((1, n + 2))]]))
+    ad, bd1 = expm[:n, :n], expm[:n, n + 1:]
+    bd0 = expm[:n, n:n + 1] - bd1
+    states = np.zeros((n, points))
+    for k in range(1, points):
+        states[:, k] = ad @ states[:, k - 1] + bd0 @ inputs[:, k - 1] + bd1 @ inputs[:, k]
+    return time, np.squeeze(c @ states + d @ inputs)
 
 
 def _panel(axis: Any, loop: Any, key: str, curves: Sequence[tuple[str, str, str]]) -> None:
