@@ -235,14 +235,15 @@ class HandoutContext:
     def closed_loops(self) -> ClosedLoops | Unavailable:
         """The :data:`CLOSED_LOOPS` designed on this condition's plants, or why not."""
         from smallpert.analysis.closed_loop.evaluation import design_loops, loop_family, loop_inputs
-        from smallpert.analysis.linear.statespace import lateral_statespace, longitudinal_statespace
+        from smallpert.analysis.closed_loop.system import from_linear_model
+        from smallpert.analysis.linear.statespace import lateral_model, longitudinal_model
 
         families = self.analysis.families
         models = {}
         if "longitudinal" in families:
-            models["longitudinal"] = longitudinal_statespace(self.condition)
+            models["longitudinal"] = from_linear_model(longitudinal_model(self.condition))
         if "lateral" in families:
-            models["lateral"] = lateral_statespace(self.condition, extended=True)
+            models["lateral"] = from_linear_model(lateral_model(self.condition, extended=True))
         wanted, skipped = [], {}
         for name in CLOSED_LOOPS:
             family = loop_family(name)
@@ -259,9 +260,9 @@ class HandoutContext:
             return Unavailable("neither family has data for a loop: "
                                + "; ".join(f"{k}: {v}" for k, v in skipped.items()))
         with warnings.catch_warnings():
-            # python-control's notes on unused signals, and overflow in the matrix
-            # exponential of candidate gains the design rejects: neither is about a result.
-            warnings.simplefilter("ignore", UserWarning)
+            # overflow in the matrix exponential of candidate gains the design rejects:
+            # not about a result (the plants are NamedSystems: python-control, whose import
+            # alone is a second, is not loaded)
             warnings.simplefilter("ignore", RuntimeWarning)
             try:
                 loops = design_loops(models, wanted)
