@@ -51,6 +51,7 @@ def run(args: argparse.Namespace) -> int:
     args : argparse.Namespace
         The arguments parsed by the parser that :func:`register` adds.
     """
+    import contextlib
     import sys
 
     from smallpert.analysis.flying_qualities.condition import rating_or_reason
@@ -65,13 +66,21 @@ def run(args: argparse.Namespace) -> int:
     rating, unrated = rating_or_reason(condition, **request)
     for reason in analysis.omitted.values():
         print(f"smallpert analyze: {reason}", file=sys.stderr)
-    cache = None
+    cache = figures = None
+    farm = contextlib.nullcontext()
     if not args.no_figures:
-        from smallpert.analysis.documents.figure_cache import figure_cache
+        from smallpert.analysis.documents.figure_cache import FigureMemory, figure_cache
+        from smallpert.analysis.documents.figure_farm import FigureFarm
+        from smallpert.analysis.reports.writing import figure_formats
 
-        cache = figure_cache(("smallpert analyze", analysis), enabled=not args.no_cache)
-    written = write_report(analysis, args.out, figures=not args.no_figures, rating=rating,
-                           unrated=unrated, fmt=args.format, cache=cache)
+        farm = FigureFarm(figure_formats(args.format))
+        cache = figure_cache(("smallpert analyze", analysis), enabled=not args.no_cache,
+                             farm=farm)
+        figures = cache if cache is not None else FigureMemory(farm)
+    with farm:  # the figures drawn in child processes while the report is written
+        written = write_report(analysis, args.out, figures=not args.no_figures,
+                               rating=rating, unrated=unrated, fmt=args.format,
+                               cache=figures)
     print(f"{aircraft.name}, condition {condition.name}: {divergence_statement(analysis)}")
     for path in written:
         print(f"wrote {path}")

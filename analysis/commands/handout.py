@@ -160,8 +160,10 @@ def run(args: argparse.Namespace) -> int:
     """
     import sys
 
-    from smallpert.analysis.documents.figure_cache import figure_cache
+    from smallpert.analysis.documents.figure_cache import FigureMemory, figure_cache
+    from smallpert.analysis.documents.figure_farm import FigureFarm
     from smallpert.analysis.handout import HandoutContext, write_handout
+    from smallpert.analysis.handout.build import FIGURE_FORMATS
     from smallpert.analysis.output import check_output_directory
 
     fmt = checked_format(args.format)
@@ -179,13 +181,15 @@ def run(args: argparse.Namespace) -> int:
     aircraft, condition = selected_condition(args)
     context = HandoutContext.for_condition(aircraft, condition, date,
                                            rating_request(args, condition))
-    context.figure_cache = figure_cache(context.cache_inputs(), enabled=not args.no_cache)
-    for reason in context.analysis.omitted.values():
-        print(f"smallpert handout: {reason}", file=sys.stderr)
-    for path in write_handout(context, args.out, fmt):
-        print(f"wrote {path}")
-    if context.figure_cache is not None:
-        print(context.figure_cache.summary())
+    with FigureFarm(FIGURE_FORMATS[fmt]) as farm:  # figures drawn in child processes
+        cache = figure_cache(context.cache_inputs(), enabled=not args.no_cache, farm=farm)
+        context.figure_cache = cache if cache is not None else FigureMemory(farm)
+        for reason in context.analysis.omitted.values():
+            print(f"smallpert handout: {reason}", file=sys.stderr)
+        for path in write_handout(context, args.out, fmt):
+            print(f"wrote {path}")
+    if cache is not None:
+        print(cache.summary())
     return 0
 
 

@@ -20,7 +20,12 @@ if it is there, otherwise the figure is drawn (once, whatever the number of form
 rendered, and the bytes are stored. The cache is ``$SMALLPERT_CACHE_DIR`` if set, else
 ``$XDG_CACHE_HOME/smallpert`` or ``~/.cache/smallpert``, one folder per key; a folder that
 cannot be written only means no cache. Delete the folder to empty it; ``--no-cache`` on
-the commands draws everything afresh and stores nothing.
+the commands draws everything afresh and stores nothing (a :class:`FigureMemory`: each
+figure still drawn once and rendered once per format, in memory).
+
+With a :class:`~smallpert.analysis.documents.figure_farm.FigureFarm`, a figure that is not
+in the cache is drawn and rendered in a child process from the moment it is made, while
+the program computes the rest of its documents.
 
 Examples
 --------
@@ -35,6 +40,7 @@ False
 from __future__ import annotations
 
 import dataclasses
+import glob
 import hashlib
 import importlib.util
 import json
@@ -44,10 +50,13 @@ from collections.abc import Callable
 from enum import Enum
 from functools import cached_property, lru_cache
 from pathlib import Path, PurePath
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-__all__ = ["CachedFigure", "FigureCache", "cache_directory", "canonical_digest",
-           "figure_cache"]
+if TYPE_CHECKING:
+    from smallpert.analysis.documents.figure_farm import FigureFarm
+
+__all__ = ["CachedFigure", "FigureCache", "FigureMemory", "cache_directory",
+           "canonical_digest", "figure_cache"]
 
 _PACKAGE = Path(__file__).resolve().parents[2]
 
@@ -176,7 +185,8 @@ def _feed(digest: Any, value: Any, seen: dict[int, int]) -> None:
         update(b")")
 
 
-def figure_cache(inputs: Any, enabled: bool = True) -> FigureCache | None:
+def figure_cache(inputs: Any, enabled: bool = True,
+                 farm: FigureFarm | None = None) -> FigureCache | None:
     """The cache of a report drawn from ``inputs``; None if disabled or not hashable.
 
     Parameters
@@ -185,11 +195,13 @@ def figure_cache(inputs: Any, enabled: bool = True) -> FigureCache | None:
         Everything the report's figures are drawn from.
     enabled : bool
         False for ``--no-cache``.
+    farm : FigureFarm, optional
+        Child processes that draw the figures missing from the cache.
     """
     if not enabled:
         return None
     try:
-        return FigureCache(inputs)
+        return FigureCache(inputs, farm=farm)
     except TypeError:  # an input of a kind canonical_digest does not walk: draw afresh
         return None
 
@@ -204,13 +216,18 @@ class FigureCache:
         with the code's digest).
     directory : Path, optional
         The cache folder (default :func:`cache_directory`).
+    farm : FigureFarm, optional
+        Child processes that draw and render, from the moment it is made, each figure
+        with a format missing in the cache.
     """
 
-    def __init__(self, inputs: Any, directory: Path | None = None) -> None:
+    def __init__(self, inputs: Any, directory: Path | None = None,
+                 farm: FigureFarm | None = None) -> None:
         digest = hashlib.sha256(_code_digest())
         digest.update(canonical_digest(inputs).encode())
         self.key = digest.hexdigest()[:24]
         self.directory = cache_directory() if directory is None else directory
+        self.farm = farm
         self.reused = 0
         self.drawn = 0
 
@@ -229,7 +246,42 @@ class FigureCache:
         draw : callable
             Returns the matplotlib figure.
         """
-        return CachedFigure(self, name, draw)
+        figure = CachedFigure(self, name, draw)
+        if self.farm is not None and self.farm.active and self._missing(name):
+            self.farm.submit(figure)
+        return figure
+
+    def _missing(self, name: str) -> bool:
+        """Whether a format the farm renders has no entry of ``name`` in the folder."""
+        assert self.farm is not None
+        stem = glob.escape(name)
+        return any(next(self.folder.glob(f"{stem}-*.{fmt}"), None) is None
+                   for fmt in self.farm.formats)
+
+    def lookup(self, entry: str) -> bytes | None:
+        """The stored bytes of ``entry`` (``<name>-<variant>.<format>``), or None.
+
+        Parameters
+        ----------
+        entry : str
+            The entry's file name.
+        """
+        try:
+            return (self.folder / entry).read_bytes()
+        except OSError:
+            return None
+
+    def store(self, entry: str, data: bytes) -> None:
+        """Keep ``data`` as ``entry`` (nothing if the folder cannot be written).
+
+        Parameters
+        ----------
+        entry : str
+            The entry's file name.
+        data : bytes
+            The rendered figure.
+        """
+        _store(self.folder / entry, data)
 
     def facts(self, name: str, compute: Callable[[], Any]) -> Any:
         """The JSON value ``compute()`` returns, kept beside the figures drawn from it.
@@ -265,6 +317,77 @@ class FigureCache:
                 f"(cache key {self.key}, in {self.directory}; --no-cache to redraw)")
 
 
+class FigureMemory(FigureCache):
+    """The figures of one run kept in memory only: what ``--no-cache`` uses.
+
+    Nothing is read or stored on disk and there is no key; as with the cache, each figure
+    is drawn once and rendered once per format (HTML asks for each SVG twice), and a
+    :class:`~smallpert.analysis.documents.figure_farm.FigureFarm` may draw them in child
+    processes.
+
+    Parameters
+    ----------
+    farm : FigureFarm, optional
+        Child processes that draw and render each figure from the moment it is made.
+
+    Examples
+    --------
+    >>> memory = FigureMemory()
+    >>> memory.facts("answer", lambda: {"x": 1.5}), memory.lookup("f-0.svg")
+    ({'x': 1.5}, None)
+    """
+
+    def __init__(self, farm: FigureFarm | None = None) -> None:  # no key: no inputs hashed
+        self.key = ""
+        self.directory = Path()
+        self.farm = farm
+        self.reused = 0
+        self.drawn = 0
+        self.entries: dict[str, bytes] = {}
+
+    def _missing(self, name: str) -> bool:
+        return True
+
+    def lookup(self, entry: str) -> bytes | None:
+        """The bytes of ``entry`` rendered in this run, or None.
+
+        Parameters
+        ----------
+        entry : str
+            The entry's name (``<name>-<variant>.<format>``).
+        """
+        return self.entries.get(entry)
+
+    def store(self, entry: str, data: bytes) -> None:
+        """Keep ``data`` as ``entry`` for the rest of the run.
+
+        Parameters
+        ----------
+        entry : str
+            The entry's name.
+        data : bytes
+            The rendered figure.
+        """
+        self.entries[entry] = data
+
+    def facts(self, name: str, compute: Callable[[], Any]) -> Any:
+        """``compute()`` read back from JSON, as the cache gives it (nothing kept).
+
+        Parameters
+        ----------
+        name : str
+            The value's name (unused: nothing is kept).
+        compute : callable
+            Returns a value JSON can hold.
+        """
+        self.drawn += 1
+        return json.loads(json.dumps(compute(), allow_nan=True))
+
+    def summary(self) -> str:
+        """One line: how many files were made, none kept."""
+        return f"figures: {self.drawn} file(s) made, none kept (--no-cache)"
+
+
 class CachedFigure:
     """A matplotlib figure drawn only when one of its formats is not in the cache.
 
@@ -275,6 +398,7 @@ class CachedFigure:
     def __init__(self, cache: FigureCache, name: str, draw: Callable[[], Any]) -> None:
         self.cache, self.name, self._draw = cache, name, draw
         self._figure: Any = None
+        self._made: dict[str, bytes] | None = None  # what a child of the farm rendered
 
     @property
     def figure(self) -> Any:
@@ -313,17 +437,18 @@ class CachedFigure:
             Renders the drawn matplotlib figure to bytes.
         """
         variant = hashlib.sha256(repr(sorted(options.items())).encode()).hexdigest()[:8]
-        path = self.cache.folder / f"{self.name}-{variant}.{fmt}"
-        try:
-            data = path.read_bytes()
-        except OSError:
-            pass
-        else:
+        entry = f"{self.name}-{variant}.{fmt}"
+        data = self.cache.lookup(entry)
+        if data is not None:
             self.cache.reused += 1
             return data
-        data = render(self.figure)
+        if self._made is None and self.cache.farm is not None:
+            self._made = self.cache.farm.take(self) or {}
+        data = (self._made or {}).pop(entry, None)
+        if data is None:
+            data = render(self.figure)
         self.cache.drawn += 1
-        _store(path, data)
+        self.cache.store(entry, data)
         return data
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import io
 import re
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 from xml.etree import ElementTree
 
@@ -25,7 +26,7 @@ from smallpert.analysis.documents.model import DocumentError
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
 
-__all__ = ["SVG_RC", "figure_pdf", "figure_png", "figure_svg", "inline_svg"]
+__all__ = ["RENDERERS", "SVG_RC", "figure_pdf", "figure_png", "figure_svg", "inline_svg"]
 
 # Text stays text in the SVG (smaller, searchable, and the browser draws it); the hash salt
 # makes matplotlib's clip-path ids the same on every run.
@@ -99,6 +100,10 @@ def figure_png(figure: Any, dpi: int = 150) -> bytes:
     """
     return _save(figure, "png", {"Software": None}, dpi=dpi)
 
+
+#: Format -> the renderer of this module that gives it (with its default options).
+RENDERERS: dict[str, Callable[[Any], bytes | str]] = {
+    "png": figure_png, "svg": figure_svg, "pdf": figure_pdf}
 
 _PROLOGUE = re.compile(r"\A\s*(<\?xml[^>]*\?>)?\s*(<!DOCTYPE[^\[>]*(\[.*?\])?\s*>)?", re.DOTALL)
 _XML_INVALID = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f]")

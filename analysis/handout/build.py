@@ -48,8 +48,8 @@ from smallpert.analysis.handout.explorer import explorer_section
 from smallpert.analysis.handout.nomenclature import nomenclature_section
 from smallpert.analysis.output import output_set
 
-__all__ = ["FORMATS", "SECTIONS", "answers_document", "build_documents", "exercises_section",
-           "handout_document", "render_handout", "write_handout"]
+__all__ = ["FIGURE_FORMATS", "FORMATS", "SECTIONS", "answers_document", "build_documents",
+           "exercises_section", "handout_document", "render_handout", "write_handout"]
 
 
 def exercises_section(context: HandoutContext) -> Section:
@@ -79,6 +79,11 @@ FORMATS: dict[str, tuple[str, Callable[[Document], Rendering]]] = {
     "tex": (".tex", render_latex),
     "md": (".md", render_markdown),
 }
+
+#: Format -> the formats its renderer asks each figure for (HTML holds SVG inline,
+#: Markdown SVG files, LaTeX PDF files).
+FIGURE_FORMATS: dict[str, tuple[str, ...]] = {"html": ("svg",), "tex": ("pdf",),
+                                              "md": ("svg",)}
 
 
 def _title(context: HandoutContext) -> list[str | Text]:

@@ -39,7 +39,8 @@ from smallpert.analysis.documents.model import (
 from smallpert.analysis.output import OutputSet
 from smallpert.analysis.reports.formats import REPORT_FORMATS
 
-__all__ = ["figure_names", "render_report", "terminal_table", "write_document"]
+__all__ = ["figure_formats", "figure_names", "render_report", "terminal_table",
+           "write_document"]
 
 
 def _figures(document: Document) -> list[tuple[str, Figure]]:
@@ -64,6 +65,24 @@ def figure_names(document: Document) -> list[str]:
     """
     return [f"{stem}.{suffix}" for stem, figure in _figures(document)
             if not figure.is_svg_text for suffix in ("png", "svg")]
+
+
+def figure_formats(fmt: str) -> tuple[str, ...]:
+    """Return the formats :func:`render_report` renders each figure in, for ``fmt``.
+
+    PNG and SVG beside every report; LaTeX includes PDF.
+
+    Parameters
+    ----------
+    fmt : {"md", "html", "tex"}
+        The format of the main file.
+
+    Examples
+    --------
+    >>> figure_formats("md"), figure_formats("tex")
+    (('png', 'svg'), ('png', 'svg', 'pdf'))
+    """
+    return ("png", "svg", "pdf") if fmt == "tex" else ("png", "svg")
 
 
 def render_report(document: Document, fmt: str, stem: str, *,

@@ -1,0 +1,172 @@
+"""Figures drawn and rendered in forked processes while the program goes on.
+
+Drawing a report's figures and rasterizing them is most of a first run of ``smallpert
+analyze`` or ``smallpert handout``, and each figure is independent of the others. A
+:class:`FigureFarm` takes a figure when it is made (a
+:class:`~smallpert.analysis.documents.figure_cache.CachedFigure`, whose drawing is a
+function of what the program has computed so far) and starts a child process with the
+``fork`` start method: the child inherits everything the figure is drawn from, draws it,
+renders it in each format the documents will ask for, and sends the bytes back. The
+program meanwhile computes the rest of its documents; when a renderer asks for a figure's
+bytes, the farm hands over the child's (waiting for it if need be).
+
+At most :attr:`FigureFarm.workers` children run at a time (the cores the process may
+use); a figure still waiting for a child when it is asked for is drawn by the program
+itself, as without a farm. Where ``fork`` is not available, or only one core is, nothing
+is started and every figure is drawn in the program, in the same order. Whatever a child
+fails at (an exception, a crash) is left to the program: the figure is then drawn there,
+so an error surfaces where it would without a farm. The bytes are the same either way:
+the same code draws the same figure (the renderers fix every date, id and salt).
+
+Examples
+--------
+>>> farm = FigureFarm(("svg",), workers=1)
+>>> farm.workers, farm.active
+(1, False)
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections import deque
+from collections.abc import Sequence
+from multiprocessing.connection import wait
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from smallpert.analysis.documents.figure_cache import CachedFigure
+
+__all__ = ["FigureFarm", "available_cores"]
+
+
+def available_cores() -> int:
+    """The number of cores this process may run on (its affinity where the system says)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
+class FigureFarm:
+    """Child processes that draw figures and render them in ``formats``.
+
+    Parameters
+    ----------
+    formats : sequence of {"png", "svg", "pdf"}
+        The formats the documents will ask for (those of
+        :mod:`~smallpert.analysis.documents.figures`, with their default options); a format
+        asked for but not listed is rendered by the program, one listed but never asked for
+        is rendered for nothing.
+    workers : int, optional
+        Most children at a time (default: :func:`available_cores`). The farm is
+        :attr:`active` only with two or more and the ``fork`` start method.
+    """
+
+    def __init__(self, formats: Sequence[str], workers: int | None = None) -> None:
+        self.formats = tuple(formats)
+        self.workers = available_cores() if workers is None else workers
+        self.active = self.workers > 1 and "fork" in multiprocessing.get_all_start_methods()
+        self._waiting: deque[CachedFigure] = deque()
+        self._running: dict[int, tuple[Any, Any]] = {}  # id(figure) -> (process, connection)
+        self._figures: dict[int, CachedFigure] = {}
+        #: How many figures' entries children have handed over.
+        self.delivered = 0
+
+    def submit(self, figure: CachedFigure) -> None:
+        """Have ``figure`` drawn and rendered in a child, now if a worker is free.
+
+        Parameters
+        ----------
+        figure : CachedFigure
+            The figure, not drawn yet; what it is drawn from must be computed already.
+        """
+        if not self.active or id(figure) in self._figures:
+            return
+        self._figures[id(figure)] = figure
+        self._waiting.append(figure)
+        self._start()
+
+    def take(self, figure: CachedFigure) -> dict[str, bytes] | None:
+        """The entries a child rendered of ``figure`` (entry name -> bytes), once.
+
+        None if it was not submitted, already taken, still waiting for a worker (the
+        caller draws it: it would wait as long), or its child failed.
+
+        Parameters
+        ----------
+        figure : CachedFigure
+            A figure given to :meth:`submit`.
+        """
+        if self._figures.pop(id(figure), None) is None:
+            return None
+        if figure in self._waiting:
+            self._waiting.remove(figure)
+            return None
+        process, connection = self._running.pop(id(figure))
+        try:
+            result = self._receive(process, connection)
+        finally:
+            connection.close()
+            process.join()
+            self._start()
+        self.delivered += result is not None
+        return result
+
+    def close(self) -> None:
+        """End the children still running (their figures are then drawn by the program)."""
+        self._waiting.clear()
+        for process, connection in self._running.values():
+            process.terminate()
+            process.join()
+            connection.close()
+        self._running.clear()
+        self._figures.clear()
+
+    def __enter__(self) -> FigureFarm:
+        return self
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.close()
+
+    def _start(self) -> None:
+        context = multiprocessing.get_context("fork")
+        while self._waiting and len(self._running) < self.workers:
+            figure = self._waiting.popleft()
+            receiver, sender = context.Pipe(duplex=False)
+            process = context.Process(target=_render_in_child,
+                                      args=(sender, figure, self.formats))
+            process.start()
+            sender.close()  # the child's end; its end of file tells of a crash
+            self._running[id(figure)] = (process, receiver)
+
+    @staticmethod
+    def _receive(process: Any, connection: Any) -> dict[str, bytes] | None:
+        while True:
+            ready = wait([connection, process.sentinel])
+            if connection in ready or connection.poll():
+                try:
+                    result = connection.recv()
+                except (EOFError, OSError):
+                    return None
+                return result if isinstance(result, dict) else None
+            if process.sentinel in ready:
+                return None  # ended without a word: a crash
+
+
+def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, ...]) -> None:
+    """In the child: draw ``figure``, render each format, send the entries (None on error)."""
+    from smallpert.analysis.documents.figure_cache import FigureMemory
+    from smallpert.analysis.documents.figures import RENDERERS
+
+    recorder = FigureMemory()
+    figure.cache = recorder  # this process's copy: the entries go to the recorder only
+    result: dict[str, bytes] | None
+    try:
+        for fmt in formats:
+            RENDERERS[fmt](figure)
+        result = recorder.entries
+    except Exception:  # the program draws it again and meets the error there
+        result = None
+    connection.send(result)
+    connection.close()
