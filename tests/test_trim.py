@@ -85,6 +85,22 @@ def test_trim_is_a_steady_state_of_the_explicit_dynamics(level):
     assert abs(xdot[11]) < 1e-10
 
 
+def test_update_is_the_casadi_call_bit_for_bit_and_a_new_array_each_time(level):
+    # update evaluates state_derivative through buffers (the integrators' route); the
+    # other route is casadi.Function.__call__ on the same function. Same compiled code,
+    # so the same bits, at the trim and away from it; each result is its own array (the
+    # integrators keep earlier ones).
+    rng = np.random.default_rng(7)
+    first = level.model.update(0.0, level.x, level.u)
+    for _ in range(5):
+        x = level.x * (1.0 + 0.05 * rng.standard_normal(level.x.size))
+        u = level.u + 0.02 * rng.standard_normal(level.u.size)
+        called = np.asarray(level.model.state_derivative(x, u), dtype=float).ravel()
+        assert level.model.update(0.0, x, u).tobytes() == called.tobytes()
+    assert first.tobytes() == level.model.update(0.0, level.x, level.u).tobytes()
+    assert first is not level.model.update(0.0, level.x, level.u)
+
+
 def test_stability_axes_are_the_trimmed_flights(level):
     # The lateral derivatives are stability-axis ones: after trimming, the model's
     # stability axes sit at the trimmed alpha (Etkin & Reid 1996, Sec. 4.6).

@@ -249,7 +249,14 @@ class NonlinearModel:
         params : dict, optional
             Unused (python-control passes it).
         """
-        return np.asarray(self.state_derivative(x, u), dtype=float).ravel()
+        return self._derivative(x, u)[0].ravel()
+
+    @cached_property
+    def _derivative(self) -> Evaluator:
+        """:attr:`state_derivative` through buffers: the integrators call it thousands of
+        times, and ``casadi.Function.__call__`` spends about 100 µs converting each call
+        (the same compiled function, so the same bits)."""
+        return Evaluator(self.state_derivative)
 
 
 @cache
