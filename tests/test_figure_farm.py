@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import multiprocessing
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -11,6 +15,7 @@ from smallpert.analysis.documents.figure_cache import FigureCache, FigureMemory
 from smallpert.analysis.documents.figure_farm import FigureFarm
 from smallpert.analysis.documents.figures import figure_png, figure_svg
 from smallpert.analysis.linear.condition import analyze_condition
+from smallpert.analysis.reports import linear_report
 from smallpert.analysis.reports.linear_report import report_figures, write_report
 
 pytestmark = pytest.mark.skipif("fork" not in multiprocessing.get_all_start_methods(),
@@ -65,15 +70,96 @@ def test_a_format_the_farm_was_not_asked_for_is_rendered_here(nt33a):
     assert svg == figure_svg(direct.source) and png == figure_png(direct.source)
 
 
+def _plain_figure():
+    from matplotlib.figure import Figure
+
+    figure = Figure(figsize=(2, 1))
+    figure.add_subplot().plot([0.0, 1.0, 0.5])
+    return figure
+
+
 def test_a_figure_that_fails_in_a_child_raises_here():
     def draw():
         raise ValueError("no data for this figure")
 
     with FigureFarm(("svg",), workers=2) as farm:
-        figure = FigureMemory(farm).figure("broken", draw)
+        memory = FigureMemory(farm)
+        figure = memory.figure("broken", draw)
+        other = memory.figure("plain", _plain_figure)  # a second figure: children start
+        assert len(multiprocessing.active_children()) == 2
         with pytest.raises(ValueError, match="no data for this figure"):
             figure_svg(figure)
-    assert farm.delivered == 0
+        assert figure_svg(other) == figure_svg(_plain_figure())
+    assert farm.delivered == 1  # the plain one
+    assert multiprocessing.active_children() == []
+
+
+def test_a_child_that_dies_leaves_the_figure_to_be_drawn_here():
+    # A child ending without a word (a crash) is not waited for beyond its end: the
+    # program draws the figure itself, the same bytes.
+    parent = os.getpid()
+
+    def draw():
+        if os.getpid() != parent:
+            os._exit(3)
+        return _plain_figure()
+
+    with FigureFarm(("svg",), workers=2) as farm:
+        memory = FigureMemory(farm)
+        dying, other = memory.figure("dies", draw), memory.figure("plain", _plain_figure)
+        assert figure_svg(dying) == figure_svg(_plain_figure()) == figure_svg(other)
+    assert farm.delivered == 1
+    assert multiprocessing.active_children() == []
+
+
+def test_a_figure_alone_is_drawn_here():
+    with FigureFarm(("svg",), workers=2) as farm:
+        figure = FigureMemory(farm).figure("alone", _plain_figure)
+        assert multiprocessing.active_children() == []
+        assert figure_svg(figure) == figure_svg(_plain_figure())
+    assert farm.active and farm.delivered == 0
+
+
+def test_what_was_printed_before_the_children_comes_out_once(tmp_path):
+    # stdout to a file is block-buffered and each child flushes what it inherits when it
+    # ends: the buffer must be empty when a child is forked (multiprocessing flushes it).
+    script = (
+        "import sys\n"
+        "from test_figure_farm import _plain_figure\n"
+        "from smallpert.analysis.documents.figure_cache import FigureMemory\n"
+        "from smallpert.analysis.documents.figure_farm import FigureFarm\n"
+        "from smallpert.analysis.documents.figures import figure_svg\n"
+        "print('printed before the farm')\n"
+        "with FigureFarm(('svg',), workers=2) as farm:\n"
+        "    memory = FigureMemory(farm)\n"
+        "    figures = [memory.figure(f'f{i}', _plain_figure) for i in range(3)]\n"
+        "    [figure_svg(f) for f in figures]\n"
+        "print('delivered', farm.delivered)\n")
+    out = tmp_path / "out.txt"
+    with out.open("w") as stream:
+        subprocess.run([sys.executable, "-c", script], stdout=stream, check=True,
+                       cwd=Path(__file__).parent,
+                       env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
+    assert out.read_text().splitlines() == ["printed before the farm", "delivered 3"]
+
+
+def test_a_report_whose_figure_fails_in_a_child_leaves_the_previous_one(tmp_path, nt33a,
+                                                                         monkeypatch):
+    # The error surfaces in the program, whose output set is then not committed: the
+    # folder keeps the previous report, whole.
+    out = tmp_path / "report"
+    write_report(nt33a, out, fmt="md")
+    before = _files(out)
+
+    def broken(*arguments, **options):
+        raise RuntimeError("the Bode plot cannot be drawn")
+
+    monkeypatch.setattr(linear_report, "bode_figure", broken)
+    farm = FigureFarm(("png", "svg"), workers=2)
+    with farm, pytest.raises(RuntimeError, match="the Bode plot cannot be drawn"):
+        write_report(nt33a, out, fmt="md", cache=FigureMemory(farm))
+    assert _files(out) == before
+    assert multiprocessing.active_children() == []
 
 
 def test_one_worker_draws_everything_here_and_close_ends_unasked_children(nt33a):

@@ -12,11 +12,13 @@ bytes, the farm hands over the child's (waiting for it if need be).
 
 At most :attr:`FigureFarm.workers` children run at a time (the cores the process may
 use); a figure still waiting for a child when it is asked for is drawn by the program
-itself, as without a farm. Where ``fork`` is not available, or only one core is, nothing
-is started and every figure is drawn in the program, in the same order. Whatever a child
-fails at (an exception, a crash) is left to the program: the figure is then drawn there,
-so an error surfaces where it would without a farm. The bytes are the same either way:
-the same code draws the same figure (the renderers fix every date, id and salt).
+itself, as without a farm. No child starts before a second figure is given (a figure
+alone would only be waited for), and where ``fork`` is not available, or only one core
+is, nothing is started: every figure is then drawn in the program, in the same order.
+Whatever a child fails at (an exception, a crash) is left to the program: the figure is
+then drawn there, so an error surfaces where it would without a farm. The bytes are the
+same either way: the same code draws the same figure (the renderers fix every date, id
+and salt).
 
 Examples
 --------
@@ -29,6 +31,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 from collections import deque
 from collections.abc import Sequence
 from multiprocessing.connection import wait
@@ -70,6 +73,7 @@ class FigureFarm:
         self._waiting: deque[CachedFigure] = deque()
         self._running: dict[int, tuple[Any, Any]] = {}  # id(figure) -> (process, connection)
         self._figures: dict[int, CachedFigure] = {}
+        self._given = 0
         #: How many figures' entries children have handed over.
         self.delivered = 0
 
@@ -85,7 +89,9 @@ class FigureFarm:
             return
         self._figures[id(figure)] = figure
         self._waiting.append(figure)
-        self._start()
+        self._given += 1
+        if self._given > 1:
+            self._start()
 
     def take(self, figure: CachedFigure) -> dict[str, bytes] | None:
         """The entries a child rendered of ``figure`` (entry name -> bytes), once.
@@ -159,6 +165,7 @@ def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, 
     from smallpert.analysis.documents.figure_cache import FigureMemory
     from smallpert.analysis.documents.figures import RENDERERS
 
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # ^C is the program's; it ends the children
     recorder = FigureMemory()
     figure.cache = recorder  # this process's copy: the entries go to the recorder only
     result: dict[str, bytes] | None
