@@ -48,7 +48,9 @@ from smallpert.analysis.documents.figures import figure_svg
 from smallpert.analysis.documents.latexmath import (
     MATH_COMMANDS,
     MATH_ENVIRONMENTS,
+    _to_mathml,
     equations_from_fragment,
+    to_mathml,
 )
 from smallpert.analysis.documents.model import walk_blocks
 
@@ -454,6 +456,21 @@ def test_every_allowed_command_and_fragment_renders_in_every_format(tmp_path):
 def test_math_outside_the_allow_list_is_refused(latex):
     with pytest.raises(DocumentError, match="math"):
         Math(latex)
+
+
+def test_mathml_kept_per_source_is_the_conversion_and_errors_are_not_kept():
+    # to_mathml keeps each source's conversion; the other route is the conversion itself
+    # (the function under the cache), for each display and alignment.
+    for latex, options in ((r"\dot{q} + \omega_n^{2}", {}), (r"\dot{q}", {"display": True}),
+                           (r"a &= b \\ c &= d", {"aligned": True})):
+        first = to_mathml(latex, **options)
+        assert first == _to_mathml.__wrapped__(latex, options.get("display", False),
+                                                options.get("aligned", False))
+        assert to_mathml(latex, **options) is first
+    assert to_mathml(r"\dot{q}") != to_mathml(r"\dot{q}", display=True)
+    for _ in range(2):
+        with pytest.raises(DocumentError, match="no MathML conversion"):
+            to_mathml(r"\notacommand x")
 
 
 def test_markup_dollars_and_unclosed_math():

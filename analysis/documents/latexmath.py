@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator
+from functools import lru_cache
 from typing import Any
 
 from smallpert.analysis.documents.markup import MATHML_NS, serialize
@@ -307,6 +308,13 @@ def to_mathml(latex: str, *, display: bool = False, aligned: bool = False) -> st
     </mrow>
     </math>
     """
+    return _to_mathml(latex, display, aligned)
+
+
+@lru_cache(maxsize=4096)  # bounded: a long process writes many documents
+def _to_mathml(latex: str, display: bool, aligned: bool) -> str:
+    """:func:`to_mathml`, once per source: a handout and its answers print the same
+    symbols hundreds of times (an error is raised again on every call, not kept)."""
     from latex2mathml.converter import convert_to_element
 
     source = f"\\begin{{align*}}{latex}\\end{{align*}}" if aligned else latex
