@@ -120,19 +120,25 @@ def test_a_figure_alone_is_drawn_here():
     assert farm.active and farm.delivered == 0
 
 
-def test_what_was_printed_before_the_children_comes_out_once(tmp_path):
+def test_what_was_printed_comes_out_once_and_children_inherit_matplotlib(tmp_path):
     # stdout to a file is block-buffered and each child flushes what it inherits when it
     # ends: the buffer must be empty when a child is forked (multiprocessing flushes it).
+    # A fresh interpreter, which has not imported matplotlib: the farm imports it before
+    # the first child, so that no child imports it again.
     script = (
         "import sys\n"
         "from test_figure_farm import _plain_figure\n"
         "from smallpert.analysis.documents.figure_cache import FigureMemory\n"
         "from smallpert.analysis.documents.figure_farm import FigureFarm\n"
         "from smallpert.analysis.documents.figures import figure_svg\n"
-        "print('printed before the farm')\n"
+        "def draw():\n"
+        "    found = 'matplotlib.backends.backend_svg' in sys.modules\n"
+        "    print('found matplotlib' if found else 'imports matplotlib', flush=True)\n"
+        "    return _plain_figure()\n"
+        "print('printed before the farm', 'matplotlib' in sys.modules)\n"
         "with FigureFarm(('svg',), workers=2) as farm:\n"
         "    memory = FigureMemory(farm)\n"
-        "    figures = [memory.figure(f'f{i}', _plain_figure) for i in range(3)]\n"
+        "    figures = [memory.figure(f'f{i}', draw) for i in range(3)]\n"
         "    [figure_svg(f) for f in figures]\n"
         "print('delivered', farm.delivered)\n")
     out = tmp_path / "out.txt"
@@ -140,7 +146,8 @@ def test_what_was_printed_before_the_children_comes_out_once(tmp_path):
         subprocess.run([sys.executable, "-c", script], stdout=stream, check=True,
                        cwd=Path(__file__).parent,
                        env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
-    assert out.read_text().splitlines() == ["printed before the farm", "delivered 3"]
+    assert out.read_text().splitlines() == ["printed before the farm False",
+                                            *["found matplotlib"] * 3, "delivered 3"]
 
 
 def test_a_report_whose_figure_fails_in_a_child_leaves_the_previous_one(tmp_path, nt33a,

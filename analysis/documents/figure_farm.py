@@ -139,6 +139,7 @@ class FigureFarm:
         context = multiprocessing.get_context("fork")
         while self._waiting and len(self._running) < self.workers:
             figure = self._waiting.popleft()
+            _import_drawing(self.formats)
             receiver, sender = context.Pipe(duplex=False)
             process = context.Process(target=_render_in_child,
                                       args=(sender, figure, self.formats))
@@ -158,6 +159,23 @@ class FigureFarm:
                 return result if isinstance(result, dict) else None
             if process.sentinel in ready:
                 return None  # ended without a word: a crash
+
+
+#: Format -> the matplotlib backend that renders it.
+_BACKENDS = {"png": "matplotlib.backends.backend_agg", "svg": "matplotlib.backends.backend_svg",
+             "pdf": "matplotlib.backends.backend_pdf"}
+
+
+def _import_drawing(formats: tuple[str, ...]) -> None:
+    """Import matplotlib and the formats' backends here, before a child is forked.
+
+    A child inherits what is imported; what is not, each child imports for itself (about
+    a second for ``matplotlib.figure``, once per figure: four times for a report).
+    """
+    import importlib
+
+    for module in ("matplotlib.figure", *(_BACKENDS[f] for f in formats if f in _BACKENDS)):
+        importlib.import_module(module)
 
 
 def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, ...]) -> None:
