@@ -6,6 +6,7 @@ import multiprocessing
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -109,6 +110,39 @@ def test_a_child_that_dies_leaves_the_figure_to_be_drawn_here():
         dying, other = memory.figure("dies", draw), memory.figure("plain", _plain_figure)
         assert figure_svg(dying) == figure_svg(_plain_figure()) == figure_svg(other)
     assert farm.delivered == 1
+    assert multiprocessing.active_children() == []
+
+
+def _titled(title):
+    figure = _plain_figure()
+    figure.suptitle(title)
+    return figure
+
+
+def test_while_the_program_waits_for_a_figure_ended_children_make_room(tmp_path):
+    # Two workers, three figures: the first is drawn only once the third has started,
+    # which needs the second's child, ended, to be collected while the program waits for
+    # the first (the 60 s are a bound, not a measurement: the first says if it waited out).
+    started = tmp_path / "third started"
+
+    def first():
+        deadline = time.monotonic() + 60.0
+        while not started.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        return _titled("after the third" if started.exists() else "waited out")
+
+    def third():
+        started.touch()
+        return _titled("third")
+
+    with FigureFarm(("svg",), workers=2) as farm:
+        memory = FigureMemory(farm)
+        figures = [memory.figure("first", first), memory.figure("second", _plain_figure),
+                   memory.figure("third", third)]
+        svg = [figure_svg(figure) for figure in figures]
+    assert farm.delivered == 3
+    assert svg == [figure_svg(_titled("after the third")), figure_svg(_plain_figure()),
+                   figure_svg(_titled("third"))]
     assert multiprocessing.active_children() == []
 
 

@@ -11,14 +11,16 @@ program meanwhile computes the rest of its documents; when a renderer asks for a
 bytes, the farm hands over the child's (waiting for it if need be).
 
 At most :attr:`FigureFarm.workers` children run at a time (the cores the process may
-use); a figure still waiting for a child when it is asked for is drawn by the program
-itself, as without a farm. No child starts before a second figure is given (a figure
-alone would only be waited for), and where ``fork`` is not available, or only one core
-is, nothing is started: every figure is then drawn in the program, in the same order.
-Whatever a child fails at (an exception, a crash) is left to the program: the figure is
-then drawn there, so an error surfaces where it would without a farm. The bytes are the
-same either way: the same code draws the same figure (the renderers fix every date, id
-and salt).
+use); what a child sent is received, and its place given to the next figure, whenever the
+program gives a figure or waits for one (not only when it asks for that child's figure,
+which may be much later). A figure still waiting for a child when it is asked for is
+drawn by the program itself, as without a farm. No child starts before a second figure
+is given (a figure alone would only be waited for), and where ``fork`` is not available,
+or only one core is, nothing is started: every figure is then drawn in the program, in
+the same order. Whatever a child fails at (an exception, a crash) is left to the
+program: the figure is then drawn there, so an error surfaces where it would without a
+farm. The bytes are the same either way: the same code draws the same figure (the
+renderers fix every date, id and salt).
 
 Examples
 --------
@@ -73,6 +75,7 @@ class FigureFarm:
         self._waiting: deque[CachedFigure] = deque()
         self._running: dict[int, tuple[Any, Any]] = {}  # id(figure) -> (process, connection)
         self._figures: dict[int, CachedFigure] = {}
+        self._done: dict[int, dict[str, bytes] | None] = {}  # received, not taken yet
         self._given = 0
         #: How many figures' entries children have handed over.
         self.delivered = 0
@@ -91,6 +94,7 @@ class FigureFarm:
         self._waiting.append(figure)
         self._given += 1
         if self._given > 1:
+            self._collect(timeout=0.0)
             self._start()
 
     def take(self, figure: CachedFigure) -> dict[str, bytes] | None:
@@ -109,13 +113,10 @@ class FigureFarm:
         if figure in self._waiting:
             self._waiting.remove(figure)
             return None
-        process, connection = self._running.pop(id(figure))
-        try:
-            result = self._receive(process, connection)
-        finally:
-            connection.close()
-            process.join()
+        while id(figure) in self._running:  # meanwhile the children that end make room
+            self._collect(timeout=None)
             self._start()
+        result = self._done.pop(id(figure))
         self.delivered += result is not None
         return result
 
@@ -128,6 +129,7 @@ class FigureFarm:
             connection.close()
         self._running.clear()
         self._figures.clear()
+        self._done.clear()
 
     def __enter__(self) -> FigureFarm:
         return self
@@ -146,6 +148,20 @@ class FigureFarm:
             process.start()
             sender.close()  # the child's end; its end of file tells of a crash
             self._running[id(figure)] = (process, receiver)
+
+    def _collect(self, timeout: float | None) -> None:
+        """Receive what the children that have ended (or end within ``timeout``) sent."""
+        handles = {handle: key for key, (process, connection) in self._running.items()
+                   for handle in (connection, process.sentinel)}
+        if not handles:
+            return
+        for key in {handles[handle] for handle in wait(list(handles), timeout)}:
+            process, connection = self._running.pop(key)
+            try:
+                self._done[key] = self._receive(process, connection)
+            finally:
+                connection.close()
+                process.join()
 
     @staticmethod
     def _receive(process: Any, connection: Any) -> dict[str, bytes] | None:
