@@ -79,18 +79,25 @@ def _plain_figure():
     return figure
 
 
-def test_a_figure_that_fails_in_a_child_raises_here():
+def test_a_figure_that_fails_in_a_child_raises_here(tmp_path):
+    # The child fails first (it says so in the file), then the program draws the figure
+    # itself and meets the error there.
+    tried = tmp_path / "tried"
+
     def draw():
+        with tried.open("a") as file:
+            file.write(f"{os.getpid()}\n")
         raise ValueError("no data for this figure")
 
     with FigureFarm(("svg",), workers=2) as farm:
         memory = FigureMemory(farm)
         figure = memory.figure("broken", draw)
         other = memory.figure("plain", _plain_figure)  # a second figure: children start
-        assert len(multiprocessing.active_children()) == 2
         with pytest.raises(ValueError, match="no data for this figure"):
             figure_svg(figure)
         assert figure_svg(other) == figure_svg(_plain_figure())
+    child, here = tried.read_text().split()
+    assert child != here == str(os.getpid())
     assert farm.delivered == 1  # the plain one
     assert multiprocessing.active_children() == []
 
