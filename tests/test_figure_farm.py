@@ -1,0 +1,223 @@
+"""Figures drawn in child processes: the same bytes as drawn here, and errors surface here."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from smallpert.analysis.aircraft import load_aircraft
+from smallpert.analysis.documents.figure_cache import FigureCache, FigureMemory
+from smallpert.analysis.documents.figure_farm import FigureFarm
+from smallpert.analysis.documents.figures import figure_png, figure_svg
+from smallpert.analysis.linear.condition import analyze_condition
+from smallpert.analysis.reports import linear_report
+from smallpert.analysis.reports.linear_report import report_figures, write_report
+
+pytestmark = pytest.mark.skipif("fork" not in multiprocessing.get_all_start_methods(),
+                                reason="the farm forks; elsewhere it draws in the program")
+
+
+@pytest.fixture(scope="module")
+def nt33a():
+    return analyze_condition(load_aircraft("nt33a").condition())
+
+
+def _files(directory):
+    return {p.name: p.read_bytes() for p in directory.iterdir()}
+
+
+def test_a_report_drawn_by_children_is_the_report_drawn_here(tmp_path, nt33a):
+    # Route 1: every figure drawn and rendered in this process, without a cache. Route 2:
+    # drawn by two children of a farm, this process drawing none (it would hold the drawn
+    # figure). The two output sets must be the same bytes.
+    write_report(nt33a, tmp_path / "here", fmt="md")
+    farm = FigureFarm(("png", "svg"), workers=2)
+    memory = FigureMemory(farm)
+    with farm:
+        write_report(nt33a, tmp_path / "farm", fmt="md", cache=memory)
+    assert farm.active and farm.delivered == 4  # figure 1 ×2, the s-plane map, Bode
+    assert _files(tmp_path / "farm") == _files(tmp_path / "here")
+    assert memory.drawn == 8  # 4 figures × (PNG, SVG), each rendered once
+    assert multiprocessing.active_children() == []
+
+
+def test_the_disk_cache_with_a_farm_stores_what_the_children_drew(tmp_path, nt33a):
+    store = tmp_path / "cache"
+    with FigureFarm(("png", "svg")) as farm:
+        first = FigureCache(("analyze", nt33a), directory=store, farm=farm)
+        write_report(nt33a, tmp_path / "filled", fmt="md", cache=first)
+    assert first.drawn == 8 and first.reused == 0
+    with FigureFarm(("png", "svg")) as farm:  # all found: nothing is given to a child
+        again = FigureCache(("analyze", nt33a), directory=store, farm=farm)
+        write_report(nt33a, tmp_path / "reused", fmt="md", cache=again)
+    assert again.drawn == 0 and again.reused == 8 and farm.delivered == 0
+    assert _files(tmp_path / "reused") == _files(tmp_path / "filled")
+
+
+def test_a_format_the_farm_was_not_asked_for_is_rendered_here(nt33a):
+    # The children render SVG only; the PNG is drawn in this process, the same bytes.
+    farm = FigureFarm(("svg",), workers=2)
+    with farm:
+        (figure, *_) = report_figures(nt33a, cache=FigureMemory(farm))
+        svg, png = figure_svg(figure.source), figure_png(figure.source)
+    (direct, *_) = report_figures(nt33a)
+    assert farm.delivered == 1
+    assert svg == figure_svg(direct.source) and png == figure_png(direct.source)
+
+
+def _plain_figure():
+    from matplotlib.figure import Figure
+
+    figure = Figure(figsize=(2, 1))
+    figure.add_subplot().plot([0.0, 1.0, 0.5])
+    return figure
+
+
+def test_a_figure_that_fails_in_a_child_raises_here(tmp_path):
+    # The child fails first (it says so in the file), then the program draws the figure
+    # itself and meets the error there.
+    tried = tmp_path / "tried"
+
+    def draw():
+        with tried.open("a") as file:
+            file.write(f"{os.getpid()}\n")
+        raise ValueError("no data for this figure")
+
+    with FigureFarm(("svg",), workers=2) as farm:
+        memory = FigureMemory(farm)
+        figure = memory.figure("broken", draw)
+        other = memory.figure("plain", _plain_figure)  # a second figure: children start
+        with pytest.raises(ValueError, match="no data for this figure"):
+            figure_svg(figure)
+        assert figure_svg(other) == figure_svg(_plain_figure())
+    child, here = tried.read_text().split()
+    assert child != here == str(os.getpid())
+    assert farm.delivered == 1  # the plain one
+    assert multiprocessing.active_children() == []
+
+
+def test_a_child_that_dies_leaves_the_figure_to_be_drawn_here():
+    # A child ending without a word (a crash) is not waited for beyond its end: the
+    # program draws the figure itself, the same bytes.
+    parent = os.getpid()
+
+    def draw():
+        if os.getpid() != parent:
+            os._exit(3)
+        return _plain_figure()
+
+    with FigureFarm(("svg",), workers=2) as farm:
+        memory = FigureMemory(farm)
+        dying, other = memory.figure("dies", draw), memory.figure("plain", _plain_figure)
+        assert figure_svg(dying) == figure_svg(_plain_figure()) == figure_svg(other)
+    assert farm.delivered == 1
+    assert multiprocessing.active_children() == []
+
+
+def _titled(title):
+    figure = _plain_figure()
+    figure.suptitle(title)
+    return figure
+
+
+def test_while_the_program_waits_for_a_figure_ended_children_make_room(tmp_path):
+    # Two workers, three figures: the first is drawn only once the third has started,
+    # which needs the second's child, ended, to be collected while the program waits for
+    # the first (the 60 s are a bound, not a measurement: the first says if it waited out).
+    started = tmp_path / "third started"
+
+    def first():
+        deadline = time.monotonic() + 60.0
+        while not started.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        return _titled("after the third" if started.exists() else "waited out")
+
+    def third():
+        started.touch()
+        return _titled("third")
+
+    with FigureFarm(("svg",), workers=2) as farm:
+        memory = FigureMemory(farm)
+        figures = [memory.figure("first", first), memory.figure("second", _plain_figure),
+                   memory.figure("third", third)]
+        svg = [figure_svg(figure) for figure in figures]
+    assert farm.delivered == 3
+    assert svg == [figure_svg(_titled("after the third")), figure_svg(_plain_figure()),
+                   figure_svg(_titled("third"))]
+    assert multiprocessing.active_children() == []
+
+
+def test_a_figure_alone_is_drawn_here():
+    with FigureFarm(("svg",), workers=2) as farm:
+        figure = FigureMemory(farm).figure("alone", _plain_figure)
+        assert multiprocessing.active_children() == []
+        assert figure_svg(figure) == figure_svg(_plain_figure())
+    assert farm.active and farm.delivered == 0
+
+
+def test_what_was_printed_comes_out_once_and_children_inherit_matplotlib(tmp_path):
+    # stdout to a file is block-buffered and each child flushes what it inherits when it
+    # ends: the buffer must be empty when a child is forked (multiprocessing flushes it).
+    # A fresh interpreter, which has not imported matplotlib: the farm imports it before
+    # the first child, so that no child imports it again.
+    script = (
+        "import sys\n"
+        "from test_figure_farm import _plain_figure\n"
+        "from smallpert.analysis.documents.figure_cache import FigureMemory\n"
+        "from smallpert.analysis.documents.figure_farm import FigureFarm\n"
+        "from smallpert.analysis.documents.figures import figure_svg\n"
+        "def draw():\n"
+        "    found = 'matplotlib.backends.backend_svg' in sys.modules\n"
+        "    print('found matplotlib' if found else 'imports matplotlib', flush=True)\n"
+        "    return _plain_figure()\n"
+        "print('printed before the farm', 'matplotlib' in sys.modules)\n"
+        "with FigureFarm(('svg',), workers=2) as farm:\n"
+        "    memory = FigureMemory(farm)\n"
+        "    figures = [memory.figure(f'f{i}', draw) for i in range(3)]\n"
+        "    [figure_svg(f) for f in figures]\n"
+        "print('delivered', farm.delivered)\n")
+    out = tmp_path / "out.txt"
+    with out.open("w") as stream:
+        subprocess.run([sys.executable, "-c", script], stdout=stream, check=True,
+                       cwd=Path(__file__).parent,
+                       env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
+    assert out.read_text().splitlines() == ["printed before the farm False",
+                                            *["found matplotlib"] * 3, "delivered 3"]
+
+
+def test_a_report_whose_figure_fails_in_a_child_leaves_the_previous_one(tmp_path, nt33a,
+                                                                         monkeypatch):
+    # The error surfaces in the program, whose output set is then not committed: the
+    # folder keeps the previous report, whole.
+    out = tmp_path / "report"
+    write_report(nt33a, out, fmt="md")
+    before = _files(out)
+
+    def broken(*arguments, **options):
+        raise RuntimeError("the Bode plot cannot be drawn")
+
+    monkeypatch.setattr(linear_report, "bode_figure", broken)
+    farm = FigureFarm(("png", "svg"), workers=2)
+    with farm, pytest.raises(RuntimeError, match="the Bode plot cannot be drawn"):
+        write_report(nt33a, out, fmt="md", cache=FigureMemory(farm))
+    assert _files(out) == before
+    assert multiprocessing.active_children() == []
+
+
+def test_one_worker_draws_everything_here_and_close_ends_unasked_children(nt33a):
+    serial = FigureFarm(("svg",), workers=1)
+    assert not serial.active
+    (figure, *_) = report_figures(nt33a, cache=FigureMemory(serial))
+    assert figure_svg(figure.source) == figure_svg(report_figures(nt33a)[0].source)
+    assert serial.delivered == 0
+    farm = FigureFarm(("svg",), workers=2)
+    report_figures(nt33a, cache=FigureMemory(farm))  # given to children, never asked for
+    assert len(multiprocessing.active_children()) == 2
+    farm.close()
+    assert multiprocessing.active_children() == []
