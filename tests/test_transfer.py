@@ -310,3 +310,17 @@ def test_balancing_scale_is_exact_and_balances():
         assert np.all((ratio > 0.2) & (ratio < 5.0))
         np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(balanced)),
                                    np.sort_complex(np.linalg.eigvals(A)), rtol=1e-8, atol=1e-8)
+
+
+def test_pencil_check_of_a_zero_state_matrix_is_exact_and_quiet():
+    # A = 0 (an aircraft file of zeros): every root is 0 and p·M − A is the zero matrix,
+    # singular exactly; the relative backward error is 0, not 0/0 with a warning.
+    import warnings
+
+    from smallpert.analysis.linear.transfer import pencil_root_error
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert pencil_root_error(np.eye(3), np.zeros((3, 3)), np.zeros(3)) == 0.0
+        # a wrong root of the same pencil is still caught: σ_min(1·I − 0) = 1
+        assert pencil_root_error(np.eye(3), np.zeros((3, 3)), np.array([0, 0, 1.0])) > 0.1

@@ -331,7 +331,10 @@ def pencil_root_error(M: FloatArray, A: FloatArray, roots: ComplexArray) -> floa
     norm_m, norm_a = np.linalg.norm(M, 2), np.linalg.norm(A, 2)
     pencils = roots[:, np.newaxis, np.newaxis] * M - A
     smallest = np.linalg.svd(pencils, compute_uv=False)[:, -1]
-    backward = smallest / (np.abs(roots) * norm_m + norm_a)
+    scale = np.abs(roots) * norm_m + norm_a
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # a zero scale (A = 0 and p = 0) leaves the pencil zero: singular, no error
+        backward = np.where(smallest == 0.0, 0.0, smallest / scale)
     trace = np.trace(np.linalg.solve(M, A))
     trace_error = abs(complex(np.sum(roots)) - trace) / max(1.0, float(np.sum(np.abs(roots))))
     return float(max(float(np.max(backward, initial=0.0)), trace_error))
