@@ -70,6 +70,31 @@ def test_reader_gone_before_the_first_line_is_silent(name, tmp_path):
     assert outcome.stderr == ""
 
 
+@pytest.mark.parametrize("destination", ["pipe", "file"])
+def test_a_finished_run_leaves_with_its_whole_output_written(destination, tmp_path, capsys):
+    # A command that succeeded leaves without the interpreter's finalization (cli.run,
+    # os._exit): what it printed must all be out first, to a pipe as to a file, and the
+    # status be 0; the same text as main() prints in this process.
+    from smallpert.analysis.cli import main
+
+    arguments = ["modes", "nt33a", "--json"]
+    assert main(arguments) == 0
+    expected = capsys.readouterr().out.encode()
+    assert len(expected) > 8192  # more than one buffer: the last one is flushed too
+    if destination == "pipe":
+        process = subprocess.run([sys.executable, "-m", "smallpert.analysis.cli", *arguments],
+                                 cwd=ROOT, env=environment(), capture_output=True,
+                                 timeout=300, check=False)
+        status, written = process.returncode, process.stdout
+    else:
+        path = tmp_path / "modes.json"
+        with path.open("wb") as file:
+            status = _run(arguments, file).status
+        written = path.read_bytes()
+    assert status == 0
+    assert written == expected
+
+
 @pytest.mark.parametrize("name", COMMANDS)
 def test_full_standard_output_is_one_line(name, tmp_path):
     with open("/dev/full", "wb") as full:
@@ -181,12 +206,14 @@ def _with_previous(out: Path, files: dict[str, bytes]) -> Path:
     return out
 
 
-# When to interrupt: once the staging directory exists (writing), or after so many seconds
-# of CPU time (the imports take about 1.3 s of analyze's 3 s and of control's 15 s).
+# When to interrupt: once the staging directory exists (writing); after so many seconds of
+# the program's own CPU time (control: its imports take about 1 s); or after so many with
+# no staging directory yet (before writing: analyze stages its set after about 0.85 s of
+# CPU, most of it imports, and draws its figures in child processes).
 INTERRUPTIONS = [
     ("analyze --out while writing figures", ["analyze", "nt33a", "--out", "OUT"], "staging"),
-    ("analyze --out while computing", ["analyze", "nt33a", "--out", "OUT"], 1.6),
-    ("control --out while designing", ["control", "nt33a", "--out", "OUT"], 2.5),
+    ("analyze --out before writing", ["analyze", "nt33a", "--out", "OUT"], "before:0.3"),
+    ("control --out while designing", ["control", "nt33a", "--out", "OUT"], "2.5"),
 ]
 
 
@@ -196,7 +223,15 @@ def test_ctrl_c_leaves_the_previous_output_set(case, arguments, when, tmp_path,
                                                previous_set):
     out = _with_previous(tmp_path / "report", previous_set)
     command = [str(out) if a == "OUT" else a for a in arguments]
-    ready = _staging(out) if when == "staging" else _computing(float(when))
+    if when == "staging":
+        ready = _staging(out)
+    elif when.startswith("before:"):
+        busy, staged = _computing(float(when[7:])), _staging(out)
+
+        def ready(pid: int) -> bool:
+            return busy(pid) and not staged(pid)
+    else:
+        ready = _computing(float(when))
     outcome = _interrupt(command, ready)
     line = assert_clean_error(outcome, INTERRUPTED, f"smallpert {arguments[0]}: interrupted")
     assert "left as it was" in line
