@@ -207,23 +207,37 @@ def _refuse_empty_values(parser: argparse.ArgumentParser, args: argparse.Namespa
             sub.error(f"{action.option_strings[-1]} {values[0]!r}: expected a value")
 
 
+#: Commands that end with nothing left to finalize: every output set is complete and
+#: closed, every process pool shut down and waited for. They leave as :func:`run` says.
+#: (``sweep`` is not among them: Dask's clients and clusters register exit handlers of
+#: their own.)
+FINISHED_AT_RETURN = frozenset(COMMAND_MODULES) - {"sweep"}
+
+
 def run() -> NoReturn:
     """The program's entry point: :func:`main`, its status given to the operating system.
 
-    An interrupted run's status, 130, is handed over directly (``os._exit``, after flushing
-    both streams): seen here, CPython could otherwise end a run that caught its Ctrl-C and
-    returned 130 by re-raising SIGINT at exit (status -2), after a process pool's fork had
-    met the signal. Nothing is left to finalize then: the pool is shut down and every
-    output set is either the previous one or complete.
+    A run of a command of :data:`FINISHED_AT_RETURN` that succeeded, and an interrupted
+    run (status 130), leave directly (``os._exit``, after flushing both streams), without
+    the interpreter's finalization: freeing a derivation's sympy expressions object by
+    object takes a fifth of a second that the operating system spends at once (measured:
+    ``smallpert derive`` 0.2 s, ``control`` 0.2 s, ``verify`` 0.05-0.1 s sooner). An
+    interrupted run's status must be handed over so anyway: seen here, CPython could
+    otherwise end a run that caught its Ctrl-C and returned 130 by re-raising SIGINT at
+    exit (status -2), after a process pool's fork had met the signal. Nothing is left to
+    finalize in either case: the pools are shut down and every output set is either the
+    previous one or complete.
     """
-    status = main()
-    if status == 130:
+    arguments = sys.argv[1:]
+    status = main(arguments)
+    if status == 130 or (status == 0 and arguments[:1]
+                         and arguments[0] in FINISHED_AT_RETURN):
         for stream in (sys.stdout, sys.stderr):
             try:
                 stream.flush()
             except (OSError, ValueError):
                 pass
-        os._exit(130)
+        os._exit(status)
     sys.exit(status)
 
 
