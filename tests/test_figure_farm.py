@@ -221,3 +221,38 @@ def test_one_worker_draws_everything_here_and_close_ends_unasked_children(nt33a)
     assert len(multiprocessing.active_children()) == 2
     farm.close()
     assert multiprocessing.active_children() == []
+
+
+def test_children_of_a_killed_program_end_and_release_its_output(tmp_path):
+    # The program is killed (SIGKILL) while two children hold large figures (more than a
+    # pipe's buffer, so that sending blocks until someone reads). Each child must find its
+    # pipe without a reader (the program's ends of the farm's pipes are not held open by
+    # its sibling) and end: the program's standard output, inherited by the children, then
+    # reaches its end of file. Before, the two children waited on each other for ever.
+    script = (
+        "import os, signal, sys, time\n"
+        "from test_figure_farm import _plain_figure\n"
+        "from smallpert.analysis.documents.figure_cache import FigureMemory\n"
+        "from smallpert.analysis.documents.figure_farm import FigureFarm\n"
+        "def big():\n"
+        "    from matplotlib.figure import Figure\n"
+        "    figure = Figure(figsize=(8, 6))\n"
+        "    figure.add_subplot().plot(range(20000), [i % 7 for i in range(20000)])\n"
+        "    return figure\n"
+        "farm = FigureFarm(('svg',), workers=2)\n"
+        "memory = FigureMemory(farm)\n"
+        "figures = [memory.figure(f'f{i}', big) for i in range(3)]\n"
+        "print('children', len(farm._running), flush=True)\n"
+        "time.sleep(0.5)\n"
+        "os.kill(os.getpid(), signal.SIGKILL)\n")
+    process = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True, cwd=Path(__file__).parent,
+                               env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
+    try:
+        # 120 s: a bound, far beyond drawing two figures, not a measurement
+        stdout, stderr = process.communicate(timeout=120)
+    finally:
+        process.kill()
+    assert process.returncode == -9
+    assert stdout.splitlines() == ["children 2"]
+    assert "Traceback" not in stderr

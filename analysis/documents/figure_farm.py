@@ -143,8 +143,12 @@ class FigureFarm:
             figure = self._waiting.popleft()
             _import_drawing(self.formats)
             receiver, sender = context.Pipe(duplex=False)
+            # the child closes the program's ends of every farm pipe it inherits: held open
+            # there, a sibling's pipe would never tell its writer that the program has gone
+            # (a program killed while children draw would leave them blocked for ever)
+            theirs = [receiver, *(c for _p, c in self._running.values())]
             process = context.Process(target=_render_in_child,
-                                      args=(sender, figure, self.formats))
+                                      args=(sender, figure, self.formats, theirs))
             process.start()
             sender.close()  # the child's end; its end of file tells of a crash
             self._running[id(figure)] = (process, receiver)
@@ -194,11 +198,18 @@ def _import_drawing(formats: tuple[str, ...]) -> None:
         importlib.import_module(module)
 
 
-def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, ...]) -> None:
-    """In the child: draw ``figure``, render each format, send the entries (None on error)."""
+def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, ...],
+                     programs: Sequence[Any] = ()) -> None:
+    """In the child: draw ``figure``, render each format, send the entries (None on error).
+
+    ``programs`` are the program's ends of the farm's pipes, closed here first. A program
+    that has gone (killed) leaves the child a pipe with no reader: it ends quietly.
+    """
     from smallpert.analysis.documents.figure_cache import FigureMemory
     from smallpert.analysis.documents.figures import RENDERERS
 
+    for inherited in programs:
+        inherited.close()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # ^C is the program's; it ends the children
     recorder = FigureMemory()
     figure.cache = recorder  # this process's copy: the entries go to the recorder only
@@ -209,5 +220,8 @@ def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, 
         result = recorder.entries
     except Exception:  # the program draws it again and meets the error there
         result = None
-    connection.send(result)
-    connection.close()
+    try:
+        connection.send(result)
+        connection.close()
+    except OSError:  # the program has gone: nobody to tell
+        os._exit(1)
