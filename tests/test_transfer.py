@@ -324,3 +324,32 @@ def test_pencil_check_of_a_zero_state_matrix_is_exact_and_quiet():
         assert pencil_root_error(np.eye(3), np.zeros((3, 3)), np.zeros(3)) == 0.0
         # a wrong root of the same pencil is still caught: σ_min(1·I − 0) = 1
         assert pencil_root_error(np.eye(3), np.zeros((3, 3)), np.array([0, 0, 1.0])) > 0.1
+
+
+def test_exact_solutions_are_shared_between_the_outputs_of_an_input():
+    # The outputs of one input share K = jωM − A and b at the check's frequencies: the
+    # exact solve is kept and reused; each output's value is the one computed afresh.
+    from smallpert.analysis.linear.exact import _solved, exact_response
+
+    A = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1e-9, -2e-5, -0.3]])
+    K = 1e-7j * np.eye(3) - A
+    b = np.array([0.0, 0.0, 1.0])
+    outputs = [np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]), np.array([0.3, 0.0, 1.0])]
+    _solved.cache_clear()
+    shared = [exact_response(K, b, c, 0.25) for c in outputs]
+    info = _solved.cache_info()
+    assert (info.misses, info.hits) == (1, 2)
+    afresh = []
+    for c in outputs:
+        _solved.cache_clear()
+        afresh.append(exact_response(K.copy(), b.copy(), c, 0.25))
+    assert shared == afresh
+    # and against a 50-digit solve: correctly rounded, the shared value is exact too
+    import mpmath
+
+    with mpmath.workdps(50):
+        x = mpmath.lu_solve(mpmath.matrix([[mpmath.mpc(v.real, v.imag) for v in row]
+                                           for row in K]), mpmath.matrix(b.tolist()))
+        for c, value in zip(outputs, shared, strict=True):
+            reference = sum(c[i] * x[i] for i in range(3)) + 0.25
+            assert value == complex(float(reference.real), float(reference.imag))

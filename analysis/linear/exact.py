@@ -20,6 +20,7 @@ True
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import lru_cache
 
 import numpy as np
 
@@ -89,6 +90,26 @@ def _subtract(p: GaussianInteger, q: GaussianInteger) -> GaussianInteger:
     return (p[0] - q[0], p[1] - q[1])
 
 
+@lru_cache(maxsize=1024)
+def _solved(n: int, matrix: bytes, column: bytes
+            ) -> tuple[tuple[GaussianInteger, ...], GaussianInteger]:
+    """(y, det) with K⁻¹·b = y / det exactly, K and b given by their bytes.
+
+    Kept: the channels of one set share their frequencies, so the same K and b come back
+    for every output of an input (a report's checks solve 158 distinct systems for 518
+    channel-frequency pairs); each is solved once, bit for bit the same.
+    """
+    K = np.frombuffer(matrix, dtype=complex).reshape(n, n)
+    b = np.frombuffer(column, dtype=float)
+    entries, _ = _scaled([*K.real.ravel(), *K.imag.ravel(), *b])
+    real, imaginary, scaled_b = entries[:n * n], entries[n * n:2 * n * n], entries[2 * n * n:]
+    # K·x = b and (2^s K)·x = 2^s b have the same solution: one shift for both.
+    rows = [[(real[i * n + j], imaginary[i * n + j]) for j in range(n)] + [(scaled_b[i], 0)]
+            for i in range(n)]
+    y, determinant = _cramer_numerators(rows)
+    return tuple(y), determinant
+
+
 def exact_response(K: ComplexArray, b: FloatArray, c: FloatArray, d: float) -> complex:
     """Return c·K⁻¹·b + d computed exactly, each part rounded once to the nearest double.
 
@@ -110,13 +131,9 @@ def exact_response(K: ComplexArray, b: FloatArray, c: FloatArray, d: float) -> c
     >>> exact_response(K, np.array([1.0, 2.0]), np.array([1.0, 1.0]), 0.5)
     (1.2-0.1j)
     """
-    n = K.shape[0]
-    entries, _ = _scaled([*K.real.ravel(), *K.imag.ravel(), *np.asarray(b, float)])
-    real, imaginary, column = entries[:n * n], entries[n * n:2 * n * n], entries[2 * n * n:]
-    # K·x = b and (2^s K)·x = 2^s b have the same solution: one shift for both.
-    rows = [[(real[i * n + j], imaginary[i * n + j]) for j in range(n)] + [(column[i], 0)]
-            for i in range(n)]
-    y, determinant = _cramer_numerators(rows)
+    K = np.ascontiguousarray(K, dtype=complex)
+    b = np.ascontiguousarray(b, dtype=float)
+    y, determinant = _solved(K.shape[0], K.tobytes(), b.tobytes())
     c_integers, c_shift = _scaled(list(np.asarray(c, float)))
     numerator = (sum(ci * yi[0] for ci, yi in zip(c_integers, y)),
                  sum(ci * yi[1] for ci, yi in zip(c_integers, y)))
