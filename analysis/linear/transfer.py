@@ -215,13 +215,13 @@ def transmission_zeros(
     if r == 0:
         closed = a_tilde - np.outer(b_tilde, c) / (float(d) / (b_norm * c_norm))
         return _conjugate_clean(np.linalg.eigvals(closed))
+    if r == n:
+        return np.zeros(0, dtype=complex)
     rows = [c]
     for _ in range(r):
         rows.append(rows[-1] @ a_tilde)
     h_r = float(rows[r - 1] @ b_tilde)
     closed = a_tilde - np.outer(b_tilde, rows[r]) / h_r
-    if r == n:
-        return np.zeros(0, dtype=complex)
     # Orthonormal basis of the null space of the r output-derivative rows (Householder QR
     # of their transposes: their very different sizes do not matter to it).
     derivative_rows = np.array([row / np.linalg.norm(row) for row in rows[:r]])
