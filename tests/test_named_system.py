@@ -87,18 +87,32 @@ def test_transfer_polynomials_are_scipys_ss2tf():
 
 
 @pytest.mark.parametrize("path", [("phi", "delta_r"), ("psi", "delta_a"), ("theta", "delta_T"),
-                                  ("theta", "delta_e")])
-def test_zeros_are_python_controls(path):
-    # Transmission zeros of the plant paths whose right-half-plane zeros the report names:
-    # the same QZ problem, so the same zeros (sorted, 1e-9 relative to the largest).
+                                  ("theta", "delta_e"), ("alpha", "delta_e")])
+def test_plant_zeros_are_python_controls_less_its_spurious_huge_ones(path):
+    # The report's right-half-plane plant zeros come from the zero dynamics
+    # (linear.transfer.transmission_zeros); the second route is python-control's QZ on the
+    # Rosenbrock pencil of the same full plant path. QZ can leave an infinite eigenvalue as
+    # a huge finite "zero" (3e17 on φ/δr): every zero of ours is one of theirs (1e-9
+    # relative to it), there are n − r of them, and every one of theirs left over is beyond
+    # 1e8 (the F-104A's largest true zero is below 1e2).
+    from smallpert.analysis.linear.transfer import relative_degree, transmission_zeros
+
     output, given = path
     model = "longitudinal" if given in ("delta_e", "delta_T") else "lateral"
-    plant = named_system(fc1_models()[model])
-    ours = np.sort_complex(plant[output, given].zeros())
-    theirs = np.sort_complex(np.atleast_1d(ct.zeros(fc1_models()[model][output, given])))
-    assert ours.shape == theirs.shape
-    scale = max(1.0, float(np.max(np.abs(theirs), initial=0.0)))
-    np.testing.assert_allclose(ours, theirs, rtol=0.0, atol=1e-9 * scale)
+    sub = named_system(fc1_models()[model])[output, given]
+    n = sub.nstates
+    b, c, d = sub.B[:, 0], sub.C[0], float(sub.D[0, 0])
+    ours = transmission_zeros(np.eye(n), sub.A, b, c, d)
+    r, _ = relative_degree(np.eye(n), sub.A, b, c, d)
+    assert ours.size == n - r
+    left = list(np.atleast_1d(ct.zeros(fc1_models()[model][output, given])))
+    for z in ours:
+        distances = [abs(z - t) for t in left]
+        k = int(np.argmin(distances))
+        assert distances[k] <= 1e-9 * max(1.0, abs(z)), (z, left[k])
+        left.pop(k)
+    assert all(abs(t) > 1e8 for t in left), left
+    assert np.max(np.abs(ours), initial=0.0) < 1e2
 
 
 @pytest.mark.parametrize("lqr_set", LQR_SETS, ids=lambda s: s.name)
@@ -181,27 +195,3 @@ def test_the_command_imports_neither_python_control_nor_scipy_signal():
                          check=True).stdout
     assert out.strip().splitlines()[-1] == "[]"
 
-
-def test_decompositions_are_numpys_eig_and_inv_bit_for_bit():
-    # modal._eig and _inv call numpy.linalg's own LAPACK gufuncs without its per-call
-    # checks: the same arrays to the last bit (dtype too: real where every eigenvalue is
-    # real), on every designed loop's closed and opened state matrices and two small cases;
-    # numpy's LinAlgError for a singular V.
-    from smallpert.analysis.closed_loop.modal import _eig, _inv
-
-    matrices = [np.array([[-1.0, 2.0], [0.0, -3.0]]),  # real eigenvalues
-                np.array([[0.0, 1.0], [-4.0, -0.4]])]  # a complex pair
-    for loop in fc1_loops().values():
-        if loop.closed is not None:
-            matrices += [loop.closed.A] + [g.A for g in loop.opened.values()]
-    assert len(matrices) > 20
-    for a in matrices:
-        ours, theirs = _eig(a), np.linalg.eig(a)
-        for mine, reference in zip(ours, theirs, strict=True):
-            assert mine.dtype == reference.dtype
-            np.testing.assert_array_equal(mine, reference)
-        np.testing.assert_array_equal(_inv(ours[1]), np.linalg.inv(theirs[1]))
-    with pytest.raises(np.linalg.LinAlgError, match="Singular matrix"):
-        _inv(np.zeros((2, 2)))
-    with pytest.raises(np.linalg.LinAlgError):
-        np.linalg.inv(np.zeros((2, 2)))

@@ -14,7 +14,6 @@ import math
 import multiprocessing
 import os
 import time
-import warnings
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
@@ -36,6 +35,7 @@ from smallpert.analysis.closed_loop.lqr import (
 from smallpert.analysis.closed_loop.metrics import LoopEvaluation, evaluate_loop
 from smallpert.analysis.closed_loop.requirements import ROLES, assess
 from smallpert.analysis.closed_loop.system import NamedSystem, named_system
+from smallpert.analysis.linear.transfer import transmission_zeros
 from smallpert.generated import metadata
 
 __all__ = ["LOOP_NAMES", "DesignedLoop", "design_loops", "lateral_stabilization",
@@ -170,12 +170,17 @@ def _right_half_plane_zeros(plant: NamedSystem, channel: Channel) -> list[comple
     drives = channel.command
     while drives not in plant.input_labels:
         drives = next(f.drives for f in channel.feedbacks if f.measured == drives)
-    try:
-        zeros = plant[channel.command, drives].zeros()
-    except (ValueError, np.linalg.LinAlgError):
+    path = plant[channel.command, drives]
+    if not path.nstates:
         return []
-    return sorted((complex(z) for z in zeros if np.isfinite(z) and z.real > 1e-9),
-                  key=lambda z: (abs(z), z.imag))
+    try:
+        # the zero dynamics (linear.transfer): no infinite generalized eigenvalue of the
+        # Rosenbrock pencil can pass for a huge zero, as QZ's can on a full plant (3e17)
+        zeros = transmission_zeros(np.eye(path.nstates), path.A, path.B[:, 0], path.C[0],
+                                   float(path.D[0, 0]))
+    except np.linalg.LinAlgError:
+        return []
+    return sorted((complex(z) for z in zeros if z.real > 1e-9), key=lambda z: (abs(z), z.imag))
 
 
 def _lqr_loop(models: Mapping[str, NamedSystem], spec: LqrLoop,
@@ -210,8 +215,7 @@ def _design_group(models: Mapping[str, NamedSystem], names: Sequence[str]
     # one BLAS thread: every matrix here is small, and OpenBLAS threads left spinning after
     # a threaded product take the core of the other worker process (measured: all loops on
     # two cores 1.7 s, median of 12 runs, against 2.2 s with the default threads)
-    with warnings.catch_warnings(), threadpool_limits(limits=1, user_api="blas"):
-        warnings.simplefilter("ignore", UserWarning)  # python-control's unused-signal notes
+    with threadpool_limits(limits=1, user_api="blas"):
         for name in names:
             start = time.perf_counter()
             spec = _lqr_spec(name)

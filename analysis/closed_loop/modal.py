@@ -18,11 +18,9 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 import scipy.linalg
-from numpy.linalg import _umath_linalg  # the LAPACK gufuncs numpy.linalg wraps (see _eig)
 from numpy.typing import NDArray
 
 __all__ = ["CONDITION_LIMIT", "Modes", "decompose", "frequency_response", "modal_ise",
@@ -51,36 +49,6 @@ class Modes:
         return float(np.max(self.eigenvalues.real)) if self.eigenvalues.size else -math.inf
 
 
-def _eig(a: FloatArray) -> tuple[NDArray[Any], NDArray[Any]]:
-    """``numpy.linalg.eig(a)`` of a finite real square ``a``, step for step, less its
-    per-call checks: the same LAPACK gufunc, the same real result where every eigenvalue
-    is real, LinAlgError where LAPACK does not converge. The design decomposes thousands
-    of small matrices, and numpy's error-state handler with a callback costs as much as
-    the decomposition itself (the tests compare the two on every designed loop)."""
-    if a.shape[0] == 0:
-        return tuple(np.linalg.eig(a))  # type: ignore[return-value]
-    # numpy.linalg.eig calls back on LAPACK's failure (the invalid flag, which the gufunc
-    # sets on failure and clears on success); "raise" is that signal without the callback
-    with np.errstate(invalid="raise", over="ignore", divide="ignore", under="ignore"):
-        try:
-            w, v = _umath_linalg.eig(a, signature="d->DD")
-        except FloatingPointError:
-            raise np.linalg.LinAlgError("Eigenvalues did not converge") from None
-    if all(w.imag == 0.0):
-        return w.real, v.real
-    return w, v
-
-
-def _inv(v: NDArray[Any]) -> NDArray[Any]:
-    """``numpy.linalg.inv(v)``, as :func:`_eig` is numpy's eig: LinAlgError if singular."""
-    signature = "D->D" if np.iscomplexobj(v) else "d->d"
-    with np.errstate(invalid="raise", over="ignore", divide="ignore", under="ignore"):
-        try:
-            return _umath_linalg.inv(v, signature=signature)
-        except FloatingPointError:
-            raise np.linalg.LinAlgError("Singular matrix") from None
-
-
 def decompose(a: FloatArray) -> Modes:
     """Eigen-decomposition of ``a``; ``reliable`` is False for an ill-conditioned V.
 
@@ -100,9 +68,9 @@ def decompose(a: FloatArray) -> Modes:
         empty = np.full(a.shape[0], np.nan + 0j)
         return Modes(a, empty, np.eye(a.shape[0], dtype=complex),
                      np.eye(a.shape[0], dtype=complex), False)
-    eigenvalues, vectors = _eig(a)
+    eigenvalues, vectors = np.linalg.eig(a)
     try:
-        inverse = _inv(vectors)
+        inverse = np.linalg.inv(vectors)
     except np.linalg.LinAlgError:
         inverse = np.full_like(vectors, np.nan)
     # 1-norm condition number (cheap; within a factor n of the 2-norm one): the largest

@@ -94,21 +94,6 @@ class NamedSystem:
         gain = self.D - self.C @ np.linalg.solve(self.A, self.B) if self.nstates else self.D
         return gain[0, 0] if gain.shape == (1, 1) else gain
 
-    def zeros(self) -> NDArray[np.complex128]:
-        """The transmission zeros (a square system): the finite generalized eigenvalues λ of
-        [A B; C D]·z = λ·[I 0; 0 0]·z, the QZ route python-control takes without Slycot
-        (Emami-Naeini & Van Dooren, *Automatica* 18(4), 1982)."""
-        import scipy.linalg
-
-        if self.ninputs != self.noutputs:
-            raise ValueError("transmission zeros need as many inputs as outputs")
-        n, m = self.nstates, self.ninputs
-        pencil = np.block([[self.A, self.B], [self.C, self.D]])
-        identity = np.zeros((n + m, n + m))
-        identity[:n, :n] = np.eye(n)
-        found = scipy.linalg.eigvals(pencil, identity, overwrite_a=True)
-        return np.array([z for z in found if not np.isinf(z)], dtype=complex)
-
     def __getitem__(self, key: tuple[Any, Any]) -> NamedSystem:
         """The subsystem from the named inputs to the named outputs: ``sys[outputs, inputs]``."""
         outputs, inputs = key
