@@ -114,7 +114,6 @@ def first_order_term(expression: sp.Expr, epsilon: sp.Symbol) -> sp.Expr:
     """
     zero = sp.Integer(0)
     seen: dict[sp.Expr, tuple[sp.Expr, sp.Expr]] = {}
-    variable = sp.Dummy("x")
 
     def dual(node: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
         if node in seen:
@@ -137,8 +136,17 @@ def first_order_term(expression: sp.Expr, epsilon: sp.Symbol) -> sp.Expr:
             result = (base**node.exp, node.exp * base**(node.exp - 1) * rate)
         elif isinstance(node, sp.Function) and len(node.args) == 1:
             argument, rate = dual(node.args[0])
-            slope = sp.diff(node.func(variable), variable).xreplace({variable: argument})
-            result = (node.func(argument), slope * rate if rate != 0 else zero)
+            if rate == 0:
+                result = (node.func(argument), zero)
+            else:
+                # f′ at the argument: f's own derivative (fdiff) of a stand-in that has the
+                # argument's assumptions (|x|′ = sign(x) needs x real), then the argument
+                # put in (by subs where f′ is unknown: a derivative at a point is a Subs)
+                variable = sp.Dummy("x", **node.args[0].assumptions0)
+                slope = node.func(variable).fdiff(1)
+                slope = (slope.subs(variable, argument) if slope.has(sp.Derivative)
+                         else slope.xreplace({variable: argument}))
+                result = (node.func(argument), slope * rate)
         else:
             result = (node.xreplace({epsilon: zero}),
                       sp.diff(node, epsilon).xreplace({epsilon: zero}))

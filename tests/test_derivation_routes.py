@@ -95,6 +95,26 @@ def test_first_order_term_of_a_quotient_and_a_power_of_epsilon():
     assert sp.simplify(first_order_term((c + eps * b) ** eps, eps) - sp.log(c)) == 0
 
 
+@pytest.mark.parametrize("expression", [
+    "Abs(x + epsilon)",            # |x|' = sign(x): needs the argument's realness
+    "f(a*cos(theta) + epsilon)",   # an unknown function: f' at a point, a Subs
+    "atan(x + a*epsilon)",
+    "exp(a*epsilon)*tan(theta + epsilon)",
+    "sin(a*epsilon)",              # the argument is 0 at ε = 0
+], ids=["Abs", "undefined f", "atan", "exp tan", "sin at 0"])
+def test_first_order_term_of_any_function_is_sympys_derivative_at_zero(expression):
+    # Second route: sympy's own d/dε at ε = 0 (real symbols, as the derivation's are).
+    eps, x, a, theta = sp.symbols("epsilon x a theta", real=True)
+    expr = sp.sympify(expression, locals={"epsilon": eps, "x": x, "a": a, "theta": theta,
+                                          "f": sp.Function("f")})
+    ours = first_order_term(expr, eps)
+    reference = sp.diff(expr, eps).subs(eps, 0)
+    assert not ours.has(eps)
+    # no derivative left unevaluated where sympy evaluates it (|x|' was sign(x)·dx/dx)
+    assert ours.has(sp.Derivative) == reference.has(sp.Derivative)
+    assert sp.simplify((ours - reference).doit()) == 0
+
+
 @pytest.mark.parametrize("force_model", MODELS, ids=["default", "without Mwdot and Xq"])
 def test_coefficient_matrices_equal_the_jacobians_of_the_linear_equations(force_model):
     setting, steps = expansion(force_model)
