@@ -73,9 +73,49 @@ def test_an_error_here_leaves_no_child_behind(monkeypatch):
 
 
 @forking
-def test_two_processes_render_the_same_files_as_one():
+def test_two_processes_render_the_same_files_as_one(tmp_path, monkeypatch):
+    # The same files; and the child's forms were derived once, in the child (a child that
+    # never delivered would leave them to this process, and the files the same).
+    from smallpert.derivation import derive
+
+    log = tmp_path / "shares"
+    share = derive._share
+
+    def recorded(force_model, names, other_files):
+        with log.open("a") as file:
+            file.write(f"{os.getpid()} {','.join(names)}\n")
+        return share(force_model, names, other_files)
+
     model = ForceModel(frozenset({"Mwdot", "Xq"}))
-    assert render(model, processes=2) == render(model, processes=1)
+    monkeypatch.setattr(derive, "_share", recorded)
+    forked = render(model, processes=2)
+    runs = [line.split() for line in log.read_text().splitlines()]
+    child = [pid for pid, names in runs if names == ",".join(derive.CHILD_FORMS)]
+    assert len(child) == 1 and int(child[0]) != os.getpid()
+    assert forked == render(model, processes=1)
+
+
+@forking
+def test_with_other_threads_or_a_failing_fork_both_parts_run_here(monkeypatch):
+    import threading
+
+    stop = threading.Event()
+    worker = threading.Thread(target=stop.wait)
+    worker.start()
+    try:
+        assert parallel.both(os.getpid, os.getpid) == (os.getpid(), os.getpid())
+    finally:
+        stop.set()
+        worker.join()
+
+    def no_fork() -> int:
+        raise BlockingIOError(11, "Resource temporarily unavailable")
+
+    descriptors = len(os.listdir("/proc/self/fd")) if os.path.isdir("/proc/self/fd") else None
+    monkeypatch.setattr(parallel.os, "fork", no_fork)
+    assert parallel.both(os.getpid, lambda: "there") == (os.getpid(), "there")
+    if descriptors is not None:  # the pipe's two ends closed again
+        assert len(os.listdir("/proc/self/fd")) == descriptors
 
 
 def test_without_fork_both_parts_run_here_in_turn(monkeypatch):
