@@ -218,7 +218,7 @@ def test_one_worker_draws_everything_here_and_close_ends_unasked_children(nt33a)
     assert serial.delivered == 0
     farm = FigureFarm(("svg",), workers=2)
     report_figures(nt33a, cache=FigureMemory(farm))  # given to children, never asked for
-    assert len(multiprocessing.active_children()) == 2
+    assert len(farm._running) == 2  # (a child that has ended is only let go by close)
     farm.close()
     assert multiprocessing.active_children() == []
 
@@ -256,3 +256,30 @@ def test_children_of_a_killed_program_end_and_release_its_output(tmp_path):
     assert process.returncode == -9
     assert stdout.splitlines() == ["children 2"]
     assert "Traceback" not in stderr
+
+
+def test_children_ignore_ctrl_c_from_their_start_and_the_program_keeps_it(tmp_path):
+    # A terminal's ^C goes to every process of the group: the program blocks SIGINT while
+    # it makes a child, and the child ignores it before unblocking it (no traceback from a
+    # child caught before its handler); the program's own mask is as it was afterwards.
+    import signal
+
+    seen = tmp_path / "seen"
+
+    def draw():
+        blocked = signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, [])
+        with seen.open("a") as file:
+            file.write(f"{os.getpid()} {signal.getsignal(signal.SIGINT) == signal.SIG_IGN} "
+                       f"{blocked}\n")
+        return _plain_figure()
+
+    with FigureFarm(("svg",), workers=2) as farm:
+        memory = FigureMemory(farm)
+        figures = [memory.figure(f"f{i}", draw) for i in range(3)]
+        assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])
+        assert signal.getsignal(signal.SIGINT) != signal.SIG_IGN
+        [figure_svg(f) for f in figures]
+    children = [line.split() for line in seen.read_text().splitlines()
+                if line.split()[0] != str(os.getpid())]
+    assert children and all(ignored == "True" and blocked == "False"
+                            for _pid, ignored, blocked in children)

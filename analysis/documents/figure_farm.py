@@ -35,7 +35,8 @@ import multiprocessing
 import os
 import signal
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from multiprocessing.connection import wait
 from typing import TYPE_CHECKING, Any
 
@@ -149,7 +150,11 @@ class FigureFarm:
             theirs = [receiver, *(c for _p, c in self._running.values())]
             process = context.Process(target=_render_in_child,
                                       args=(sender, figure, self.formats, theirs))
-            process.start()
+            # ^C is the program's: blocked while the child is made, so that one pressed
+            # before the child ignores it (a terminal sends it to every process of the
+            # group) cannot end the child with a traceback; here it arrives just after
+            with _sigint_blocked():
+                process.start()
             sender.close()  # the child's end; its end of file tells of a crash
             self._running[id(figure)] = (process, receiver)
 
@@ -198,6 +203,19 @@ def _import_drawing(formats: tuple[str, ...]) -> None:
         importlib.import_module(module)
 
 
+@contextmanager
+def _sigint_blocked() -> Iterator[None]:
+    """SIGINT held back in this thread (where the system can), delivered when it ends."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, ...],
                      programs: Sequence[Any] = ()) -> None:
     """In the child: draw ``figure``, render each format, send the entries (None on error).
@@ -205,12 +223,14 @@ def _render_in_child(connection: Any, figure: CachedFigure, formats: tuple[str, 
     ``programs`` are the program's ends of the farm's pipes, closed here first. A program
     that has gone (killed) leaves the child a pipe with no reader: it ends quietly.
     """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # ^C is the program's; it ends the children
+    if hasattr(signal, "pthread_sigmask"):  # blocked by the program while it made this child
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     from smallpert.analysis.documents.figure_cache import FigureMemory
     from smallpert.analysis.documents.figures import RENDERERS
 
     for inherited in programs:
         inherited.close()
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # ^C is the program's; it ends the children
     recorder = FigureMemory()
     figure.cache = recorder  # this process's copy: the entries go to the recorder only
     result: dict[str, bytes] | None
