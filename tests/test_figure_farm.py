@@ -283,3 +283,28 @@ def test_children_ignore_ctrl_c_from_their_start_and_the_program_keeps_it(tmp_pa
                 if line.split()[0] != str(os.getpid())]
     assert children and all(ignored == "True" and blocked == "False"
                             for _pid, ignored, blocked in children)
+
+
+@pytest.mark.slow
+def test_a_handout_whose_figures_are_partly_cached_designs_its_loops_once_here(tmp_path,
+                                                                               monkeypatch):
+    # The HTML handout fills the cache (SVG figures); the LaTeX one then misses its PDFs
+    # while the facts of the loops are cached: the loops must be designed in this process,
+    # once, before the figures go to children (each child designed them for itself).
+    from smallpert.analysis.cli import main
+    from smallpert.analysis.closed_loop import evaluation
+
+    monkeypatch.setenv("SMALLPERT_CACHE_DIR", str(tmp_path / "cache"))
+    designs = tmp_path / "designs"
+    design_loops = evaluation.design_loops
+
+    def recorded(*arguments, **options):
+        with designs.open("a") as file:
+            file.write(f"{os.getpid()}\n")
+        return design_loops(*arguments, **options)
+
+    assert main(["handout", "--out", str(tmp_path / "html")]) == 0
+    monkeypatch.setattr(evaluation, "design_loops", recorded)
+    assert main(["handout", "--format", "tex", "--out", str(tmp_path / "tex")]) == 0
+    assert designs.read_text().split() == [str(os.getpid())]
+    assert multiprocessing.active_children() == []

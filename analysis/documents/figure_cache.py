@@ -236,7 +236,8 @@ class FigureCache:
         """This report's folder in the cache."""
         return self.directory / self.key
 
-    def figure(self, name: str, draw: Callable[[], Any]) -> CachedFigure:
+    def figure(self, name: str, draw: Callable[[], Any],
+               prepare: Callable[[], object] | None = None) -> CachedFigure:
         """A figure stored as ``name``, drawn by ``draw()`` only if a format is missing.
 
         Parameters
@@ -245,9 +246,15 @@ class FigureCache:
             The figure's file stem, unique within the report.
         draw : callable
             Returns the matplotlib figure.
+        prepare : callable, optional
+            Computes, in this process, what ``draw`` is drawn from (kept by the caller:
+            a design, a simulation), before the figure is given to a child of the farm;
+            else each child would compute it for itself. Not called when nothing is drawn.
         """
         figure = CachedFigure(self, name, draw)
         if self.farm is not None and self.farm.active and self._missing(name):
+            if prepare is not None:
+                prepare()
             self.farm.submit(figure)
         return figure
 

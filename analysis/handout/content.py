@@ -464,7 +464,8 @@ def _closed_loop(context: HandoutContext) -> list[Block]:
         def draw(stem: str = stem) -> Any:  # the loops are designed only if it is missing
             return closed_loop_figure(_designed(context), stem)
 
-        blocks.append(Figure(context.drawn(stem, draw), caption=Text(f"{title}."), name=stem))
+        blocks.append(Figure(context.drawn(stem, draw, lambda: _designed(context)),
+                             caption=Text(f"{title}."), name=stem))
     blocks.append(_loop_table(loops["loops"]))
     blocks += [Note(Text(f"{name}: {reason}"), kind="unavailable")
                for name, reason in loops["skipped"].items()]
@@ -533,7 +534,8 @@ def _nonlinear(context: HandoutContext) -> list[Block]:
                   "driven by the same elevator doublets and aileron pulses of growing "
                   "amplitude."),
         Figure(context.drawn("nonlinear-vs-linear",
-                             lambda: validity_figure(_study(context))),
+                             lambda: validity_figure(_study(context)),
+                             lambda: _study(context)),
                caption="Nonlinear (solid, one colour per amplitude) against linear "
                        "(dashed) responses per degree of input, and the linear model's "
                        "peak error against the amplitude.", name="nonlinear-vs-linear"),

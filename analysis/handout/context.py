@@ -157,7 +157,8 @@ class HandoutContext:
         """
         return ("smallpert handout", self.condition, self.analysis, self.rating_context)
 
-    def drawn(self, name: str, draw: Callable[[], Any]) -> Any:
+    def drawn(self, name: str, draw: Callable[[], Any],
+              prepare: Callable[[], object] | None = None) -> Any:
         """The figure ``draw()`` returns, or its stand-in from :attr:`figure_cache`.
 
         Parameters
@@ -166,8 +167,13 @@ class HandoutContext:
             The figure's file stem (unique in the handout).
         draw : callable
             Draws the matplotlib figure.
+        prepare : callable, optional
+            Computes what ``draw`` needs of this context (a cached property), here, before
+            the figure goes to a child process (:meth:`FigureCache.figure`).
         """
-        return draw() if self.figure_cache is None else self.figure_cache.figure(name, draw)
+        if self.figure_cache is None:
+            return draw()
+        return self.figure_cache.figure(name, draw, prepare)
 
     def validity_facts(self) -> dict[str, Any] | Unavailable:
         """``{"ranges": ..., "rows": ...}`` of :attr:`validity`, from the cache when there.
