@@ -214,11 +214,21 @@ def _refuse_empty_values(parser: argparse.ArgumentParser, args: argparse.Namespa
 FINISHED_AT_RETURN = frozenset(COMMAND_MODULES) - {"sweep"}
 
 
+def _nothing_running() -> bool:
+    """No other thread and no child process of multiprocessing still alive (a command
+    that left one is given the interpreter's finalization, which waits for it)."""
+    import threading
+
+    processes = sys.modules.get("multiprocessing")
+    return threading.active_count() == 1 and not (processes and processes.active_children())
+
+
 def run() -> NoReturn:
     """The program's entry point: :func:`main`, its status given to the operating system.
 
-    A run of a command of :data:`FINISHED_AT_RETURN` that succeeded, and an interrupted
-    run (status 130), leave directly (``os._exit``, after flushing both streams), without
+    A run of a command of :data:`FINISHED_AT_RETURN` that succeeded with nothing left
+    running (no other thread, no child process), and an interrupted run (status 130),
+    leave directly (``os._exit``, after flushing both streams), without
     the interpreter's finalization: freeing a derivation's sympy expressions object by
     object takes a fifth of a second that the operating system spends at once (measured:
     ``smallpert derive`` 0.2 s, ``control`` 0.2 s, ``verify`` 0.05-0.1 s sooner). An
@@ -231,7 +241,7 @@ def run() -> NoReturn:
     arguments = sys.argv[1:]
     status = main(arguments)
     if status == 130 or (status == 0 and arguments[:1]
-                         and arguments[0] in FINISHED_AT_RETURN):
+                         and arguments[0] in FINISHED_AT_RETURN and _nothing_running()):
         for stream in (sys.stdout, sys.stderr):
             try:
                 stream.flush()

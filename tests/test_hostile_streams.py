@@ -70,29 +70,47 @@ def test_reader_gone_before_the_first_line_is_silent(name, tmp_path):
     assert outcome.stderr == ""
 
 
+FINISHED_RUNS = {
+    # more than a pipe's buffer of standard output
+    "modes --json": ["modes", "nt33a", "--json"],
+    # figures drawn by forked children (the farm), an output set written
+    "analyze --no-cache --out": ["analyze", "nt33a", "--no-cache", "--out", "OUT"],
+    # the loops designed in a process pool, the farm, the nonlinear study
+    "handout --no-cache --out": ["handout", "nt33a", "--no-cache", "--out", "OUT"],
+}
+
+
 @pytest.mark.parametrize("destination", ["pipe", "file"])
-def test_a_finished_run_leaves_with_its_whole_output_written(destination, tmp_path, capsys):
+@pytest.mark.parametrize("name", [pytest.param(name, marks=[] if name.startswith("modes")
+                                               else [pytest.mark.slow])
+                                  for name in FINISHED_RUNS])
+def test_a_finished_run_leaves_with_its_whole_output_written(name, destination, tmp_path,
+                                                             capsys):
     # A command that succeeded leaves without the interpreter's finalization (cli.run,
     # os._exit): what it printed must all be out first, to a pipe as to a file, and the
-    # status be 0; the same text as main() prints in this process.
+    # status be 0; the same standard output and error as main() prints in this process.
     from smallpert.analysis.cli import main
 
-    arguments = ["modes", "nt33a", "--json"]
+    arguments = [str(tmp_path / "out") if a == "OUT" else a for a in FINISHED_RUNS[name]]
     assert main(arguments) == 0
-    expected = capsys.readouterr().out.encode()
-    assert len(expected) > 8192  # more than one buffer: the last one is flushed too
+    expected = capsys.readouterr()
+    assert expected.out
+    if name == "modes --json":
+        assert len(expected.out.encode()) > 8192  # more than one buffer: the last flushed too
+    command = [sys.executable, "-m", "smallpert.analysis.cli", *arguments]
     if destination == "pipe":
-        process = subprocess.run([sys.executable, "-m", "smallpert.analysis.cli", *arguments],
-                                 cwd=ROOT, env=environment(), capture_output=True,
+        process = subprocess.run(command, cwd=ROOT, env=environment(), capture_output=True,
                                  timeout=300, check=False)
-        status, written = process.returncode, process.stdout
+        status, written, said = process.returncode, process.stdout, process.stderr
     else:
-        path = tmp_path / "modes.json"
-        with path.open("wb") as file:
-            status = _run(arguments, file).status
-        written = path.read_bytes()
+        path, errors = tmp_path / "stdout", tmp_path / "stderr"
+        with path.open("wb") as file, errors.open("wb") as error_file:
+            status = subprocess.run(command, cwd=ROOT, env=environment(), stdout=file,
+                                    stderr=error_file, timeout=300, check=False).returncode
+        written, said = path.read_bytes(), errors.read_bytes()
     assert status == 0
-    assert written == expected
+    assert written == expected.out.encode()
+    assert said == expected.err.encode()
 
 
 @pytest.mark.parametrize("name", COMMANDS)
