@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import multiprocessing
-import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -35,6 +34,7 @@ from smallpert.analysis.closed_loop.lqr import (
 from smallpert.analysis.closed_loop.metrics import LoopEvaluation, evaluate_loop
 from smallpert.analysis.closed_loop.requirements import ROLES, assess
 from smallpert.analysis.closed_loop.system import NamedSystem, named_system
+from smallpert.analysis.cores import usable_cores
 from smallpert.analysis.linear.transfer import transmission_zeros
 from smallpert.generated import metadata
 
@@ -237,11 +237,7 @@ def _design_group(models: Mapping[str, NamedSystem], names: Sequence[str]
 def _workers(requested: int | None, groups: int) -> int:
     if requested is not None:
         return max(1, min(requested, groups))
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        cores = os.cpu_count() or 1
-    return max(1, min(cores, groups))
+    return max(1, min(usable_cores(), groups))
 
 
 def design_loops(models: Mapping[str, NamedSystem], names: Sequence[str] | None = None, *,

@@ -40,18 +40,12 @@ from contextlib import contextmanager
 from multiprocessing.connection import wait
 from typing import TYPE_CHECKING, Any
 
+from smallpert.analysis.cores import usable_cores
+
 if TYPE_CHECKING:
     from smallpert.analysis.documents.figure_cache import CachedFigure
 
-__all__ = ["FigureFarm", "available_cores"]
-
-
-def available_cores() -> int:
-    """The number of cores this process may run on (its affinity where the system says)."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except (AttributeError, OSError):
-        return os.cpu_count() or 1
+__all__ = ["FigureFarm"]
 
 
 class FigureFarm:
@@ -65,13 +59,14 @@ class FigureFarm:
         asked for but not listed is rendered by the program, one listed but never asked for
         is rendered for nothing.
     workers : int, optional
-        Most children at a time (default: :func:`available_cores`). The farm is
-        :attr:`active` only with two or more and the ``fork`` start method.
+        Most children at a time (default:
+        :func:`~smallpert.analysis.cores.usable_cores`). The farm is :attr:`active` only
+        with two or more and the ``fork`` start method.
     """
 
     def __init__(self, formats: Sequence[str], workers: int | None = None) -> None:
         self.formats = tuple(formats)
-        self.workers = available_cores() if workers is None else workers
+        self.workers = usable_cores() if workers is None else workers
         self.active = self.workers > 1 and "fork" in multiprocessing.get_all_start_methods()
         self._waiting: deque[CachedFigure] = deque()
         self._running: dict[int, tuple[Any, Any]] = {}  # id(figure) -> (process, connection)

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from smallpert.analysis.cores import usable_cores
 from smallpert.analysis.errors import SmallpertError, printable
 
 __all__ = ["MAX_SECONDS", "MAX_SUBMISSIONS", "Graded", "Submission", "find_submissions",
@@ -187,13 +188,6 @@ def _alarm(seconds: float, restore: Any = None) -> Any:
     return None
 
 
-def _cores() -> int:
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        return os.cpu_count() or 1
-
-
 def grade_all(submissions: list[Submission], values: Mapping[str, float] | None, *,
               matrices: Mapping[str, Mapping[str, str]] | None = None,
               names: Mapping[str, str] | None = None, workers: int | None = None,
@@ -221,7 +215,7 @@ def grade_all(submissions: list[Submission], values: Mapping[str, float] | None,
         Called as ``progress(graded, done, total)`` as each submission finishes.
     """
     _prepare(values, dict(matrices or {}), dict(names or {}))
-    count = max(1, min(workers or _cores(), len(submissions)))
+    count = max(1, min(workers or usable_cores(), len(submissions)))
     results: dict[int, Graded] = {}
 
     def finished(index: int, graded: Graded) -> None:

@@ -37,6 +37,7 @@ import math
 import os
 from dataclasses import dataclass
 
+from smallpert.analysis.cores import usable_cores
 from smallpert.analysis.errors import SmallpertError
 
 __all__ = ["BYTES_PER_CHUNK_CONDITION", "BYTES_PER_GRID_POINT", "BYTES_PER_SAMPLE_ROW",
@@ -101,14 +102,6 @@ class Estimate:
     def describe(self) -> str:
         """The estimate as the refusal prints it ("about 3.2 h on 2 cores, 1.5 GiB")."""
         return f"about {_duration(self.seconds)} on {self.cores} cores, {_size(self.bytes)}"
-
-
-def usable_cores() -> int:
-    """The cores this process may run on (its affinity where the system tells it)."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except (AttributeError, OSError):  # not on Linux
-        return max(1, os.cpu_count() or 1)
 
 
 def available_memory() -> float | None:
