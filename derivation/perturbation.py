@@ -241,30 +241,20 @@ def expand_first_order(s: Setting) -> ExpansionSteps:
 def matrices_from_linear(s: Setting, linear: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
     """Coefficient matrices of equations ``linear = 0`` that read E·Δẋ − A·Δx − B·Δu = 0.
 
-    ``linear`` is expanded: each of its terms is a coefficient times one perturbation, and
-    the terms are sorted by their perturbation (the Jacobians of ``linear`` with respect to
-    Δẋ, Δx and Δu, which the tests compute as the other route, without differentiating).
-    A term with no perturbation, or with a product or power of them, is not linear.
+    The coefficients of ``linear``'s terms sorted by their perturbation
+    (:func:`sympy.linear_eq_to_matrix`), which are its Jacobians with respect to Δẋ, Δx and
+    Δu (the tests compute them so, the other route). A term with no perturbation, or with
+    a product or power of them, is not linear.
     """
-    groups = perturbation_symbols(s)  # Δx, Δẋ, Δu
-    sign = (-1, 1, -1)  # A and B are on the right-hand side
-    where = {symbol: (g, j) for g, group in enumerate(groups) for j, symbol in enumerate(group)}
-    terms: dict[tuple[int, int, int], list[sp.Expr]] = {}
-    for i in range(linear.rows):
-        for term in sp.Add.make_args(linear[i]):
-            if term == 0:
-                continue
-            coefficient, perturbation = term.as_independent(*where, as_Add=False)
-            if perturbation not in where:
-                raise ValueError("the first-order equations are not linear in the perturbations")
-            terms.setdefault((i, *where[perturbation]), []).append(coefficient)
-
-    def matrix(g: int) -> sp.Matrix:
-        return sp.Matrix(linear.rows, len(groups[g]),
-                         lambda i, j: sp.Add(*terms.get((i, g, j), ())) * sign[g])
-
-    dx_block, dxdot_block, du_block = (matrix(g) for g in range(3))
-    return dxdot_block, dx_block, du_block
+    dx, dxdot, du = perturbation_symbols(s)
+    try:
+        coefficients, constant = sp.linear_eq_to_matrix(list(linear), [*dx, *dxdot, *du])
+    except ValueError:  # sympy's NonlinearError: a product or power of perturbations
+        coefficients, constant = None, None
+    if coefficients is None or any(entry != 0 for entry in constant):
+        raise ValueError("the first-order equations are not linear in the perturbations")
+    n, k = len(dx), len(dxdot)
+    return coefficients[:, n:n + k], -coefficients[:, :n], -coefficients[:, n + k:]
 
 
 def jacobian_linearization(s: Setting) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:

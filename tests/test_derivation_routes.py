@@ -134,6 +134,21 @@ def test_a_product_of_perturbations_is_refused():
         matrices_from_linear(setting, quadratic)
 
 
+def test_a_constant_term_is_refused_and_an_unexpanded_sum_is_linear():
+    setting, steps = expansion(ForceModel())
+    dx, _dxdot, du = perturbation_symbols(setting)
+    constant = steps.linear.copy()
+    constant[1] += sp.Symbol("X0")  # a trim force left in the first-order equations
+    with pytest.raises(ValueError, match="not linear"):
+        matrices_from_linear(setting, constant)
+    # a·(Δx₀ + Δu₀), not expanded: still linear, a in both columns (the Jacobians say so)
+    a = sp.Symbol("a")
+    grouped = steps.linear.copy()
+    grouped[2] += a * (dx[0] + du[0])
+    E, A, B = matrices_from_linear(setting, grouped)
+    assert A == -grouped.jacobian(dx) and B == -grouped.jacobian(du)
+
+
 def test_printers_sharing_the_order_of_terms_print_what_sympys_print():
     # Each entry printed twice by the printers of codegen (the second time from the shared
     # order) and once by sympy's own: the same text, in every language the emitters write.
