@@ -84,7 +84,7 @@ def expand_cancel(matrix: sp.Matrix) -> sp.Matrix:
 
 @lru_cache(maxsize=4096)
 def _expand_cancel(expression: sp.Expr) -> sp.Expr:
-    return sp.expand(sp.cancel(expression))
+    return sp.expand(lowest_terms(expression))
 
 
 @lru_cache(maxsize=4096)
