@@ -125,22 +125,20 @@ def rigid_body_functions() -> str:
     return _rigid_body_functions(_printer())
 
 
-def casadi_module(forms: tuple[Form, ...], functions: Mapping[str, str] | None = None,
-                  rigid_body: str | None = None) -> str:
-    """The text of ``generated/casadi_models.py``.
+def casadi_module(forms: tuple[Form, ...], functions: Mapping[str, str],
+                  rigid_body: str) -> str:
+    """The text of ``generated/casadi_models.py``, assembled from its printed pieces.
 
     Parameters
     ----------
     forms : tuple of Form
         Every emitted form, in order.
-    functions : mapping, optional
-        The text of :func:`form_function` by form name, where already printed (by another
-        process, for instance); printed here when omitted.
-    rigid_body : str, optional
-        The text of :func:`rigid_body_functions`, where already printed.
+    functions : mapping
+        The text of :func:`form_function` by form name (printed in whichever process
+        derived the form).
+    rigid_body : str
+        The text of :func:`rigid_body_functions`.
     """
-    functions = functions if functions is not None else {f.name: form_function(f) for f in forms}
-    rigid_body = rigid_body if rigid_body is not None else rigid_body_functions()
     parameters = "\n".join(f"{INDENT}{f.name!r}: {f.parameters!r}," for f in forms)
     functions_text = "\n\n".join(functions[f.name] for f in forms)
     states = tuple(q.name for q in NONLINEAR_STATES)

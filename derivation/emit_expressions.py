@@ -43,19 +43,17 @@ def form_entry(form: Form) -> str:
             f"{INDENT}}},\n")
 
 
-def expressions_module(forms: tuple[Form, ...],
-                       entries: Mapping[str, str] | None = None) -> str:
-    """The text of ``generated/expressions.py``.
+def expressions_module(forms: tuple[Form, ...], entries: Mapping[str, str]) -> str:
+    """The text of ``generated/expressions.py``, assembled from its printed pieces.
 
     Parameters
     ----------
     forms : tuple of Form
         Every emitted form, in order.
-    entries : mapping, optional
-        The text of :func:`form_entry` by form name, where already printed (by another
-        process, for instance); printed here when omitted.
+    entries : mapping
+        The text of :func:`form_entry` by form name (printed in whichever process derived
+        the form).
     """
-    entries = entries if entries is not None else {f.name: form_entry(f) for f in forms}
     return f'''"""The derived M, A, B of every form as text (sympy ``str``), entry by entry.
 
 For ``smallpert verify``: parse with the verifier's whitelisted grammar, never with eval.
