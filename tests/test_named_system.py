@@ -195,3 +195,18 @@ def test_the_command_imports_neither_python_control_nor_scipy_signal():
                          check=True).stdout
     assert out.strip().splitlines()[-1] == "[]"
 
+
+
+def test_a_mis_shaped_matrix_is_refused_not_rearranged():
+    # 3 states, 2 outputs: a 3×2 C would be read as 2×3 by a reshape, its entries scrambled.
+    a = np.diag([-1.0, -2.0, -3.0])
+    with pytest.raises(ValueError, match=r"C is 3×2: expected 2×3"):
+        NamedSystem(a, np.ones((3, 1)), np.ones((3, 2)), 0, inputs=["u"], outputs=["y", "z"])
+    with pytest.raises(ValueError, match=r"B is 1×3: expected 3×1"):
+        NamedSystem(a, [1.0, 0.0, 0.0], np.eye(3)[:1], 0, inputs=["u"], outputs=["y"])
+    ok = NamedSystem(a, np.ones((3, 1)), np.eye(3)[:2], [[0.0], [0.5]], inputs=["u"],
+                     outputs=["y", "z"])
+    assert ok.C.shape == (2, 3) and ok.D[1, 0] == 0.5
+    empty = NamedSystem(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), 2.0,
+                        inputs=["u"], outputs=["y"])
+    assert empty.nstates == 0 and empty.D[0, 0] == 2.0

@@ -60,11 +60,11 @@ class NamedSystem:
         m, p = len(inputs), len(outputs)
         a = np.array(A, dtype=float, ndmin=2)
         n = a.shape[0] if a.size else 0
-        self.A = a.reshape(n, n)
-        self.B = np.array(B, dtype=float, ndmin=2).reshape(n, m)
-        self.C = np.array(C, dtype=float, ndmin=2).reshape(p, n)
+        self.A = _shaped(a, (n, n), "A")
+        self.B = _shaped(np.array(B, dtype=float, ndmin=2), (n, m), "B")
+        self.C = _shaped(np.array(C, dtype=float, ndmin=2), (p, n), "C")
         d = np.array(D, dtype=float)
-        self.D = np.full((p, m), float(d)) if d.ndim == 0 else d.reshape(p, m)
+        self.D = np.full((p, m), float(d)) if d.ndim == 0 else _shaped(d, (p, m), "D")
         self.input_labels = list(inputs)
         self.output_labels = list(outputs)
         self.state_labels = _labels(states, n, "x")
@@ -130,6 +130,17 @@ def named_system(system: Any) -> NamedSystem:
     return NamedSystem(system.A, system.B, system.C, system.D,
                        inputs=list(system.input_labels), outputs=list(system.output_labels),
                        states=list(system.state_labels), name=system.name)
+
+
+def _shaped(matrix: NDArray[np.float64], shape: tuple[int, int], name: str
+            ) -> NDArray[np.float64]:
+    """``matrix`` as ``shape`` (an empty one of any shape becomes it); ValueError else."""
+    if matrix.size == 0 and shape[0] * shape[1] == 0:
+        return matrix.reshape(shape)
+    if matrix.shape != shape:
+        raise ValueError(f"{name} is {matrix.shape[0]}×{matrix.shape[1]}: expected "
+                         f"{shape[0]}×{shape[1]} for the states, inputs and outputs given")
+    return matrix
 
 
 def from_linear_model(model: Any) -> NamedSystem:
