@@ -589,3 +589,17 @@ def test_command_line_exit_status_and_strict_json(tmp_path, capsys):
     error = capsys.readouterr().err
     assert error.count("\n") == 1 and "lateral.M: missing" in error
     assert error.startswith("smallpert verify: error: ")
+
+
+def test_an_expected_form_without_a_matrix_is_refused_when_made():
+    # The matrices are parsed from text when first used: one given neither as a matrix nor
+    # as text must be refused at once, not as a KeyError at its first use.
+    import sympy as sp
+
+    from smallpert.derivation.verify.expected import ExpectedForm
+
+    with pytest.raises(ValueError, match="no B given"):
+        ExpectedForm("f", ("x",), ("u",), ("a",), texts={"M": (("1",),), "A": (("-a",),)})
+    form = ExpectedForm("f", ("x",), ("u",), ("a",), M=sp.Matrix([[1]]),
+                        texts={"A": (("-a",),), "B": (("2*a",),)})
+    assert form.A == sp.Matrix([[-sp.Symbol("a", real=True)]])

@@ -88,6 +88,13 @@ class ExpectedForm:
     B: sp.Matrix = _ParsedOnFirstUse()
     texts: Mapping[str, Rows] = field(default_factory=dict, repr=False, compare=False)
 
+    def __post_init__(self) -> None:
+        # a matrix neither given nor in texts would fail only when first used
+        missing = [key for key in "MAB" if self.__dict__[key] is None and key not in self.texts]
+        if missing:
+            raise ValueError(f"form {self.name}: no {', '.join(missing)} given, as a matrix "
+                             "or as text")
+
 
 def expected_from_forms() -> dict[str, ExpectedForm]:
     """Every derived form, by running the derivation.

@@ -50,7 +50,8 @@ class Item:
     hint: str = ""
     #: Primed derivatives in terms of the unprimed ones, substituted before the symbolic
     #: identity test when the entries mix the two sets (empty otherwise).
-    relations: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict, repr=False)
+    relations: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict, repr=False,
+                                                   compare=False)
 
     @property
     def constant(self) -> bool:
