@@ -73,7 +73,7 @@ def break_signals(plant_inputs: Sequence[str], f: Feedback) -> tuple[str, str]:
 
 @dataclass(frozen=True)
 class AffineSystem:
-    """A StateSpace whose matrices are affine in a gain vector: S(g) = S₀ + Σ gₖ·Sₖ."""
+    """A system whose matrices are affine in a gain vector: S(g) = S₀ + Σ gₖ·Sₖ."""
 
     origin: NDArray[np.float64]
     matrices: tuple[NDArray[np.float64], ...]

@@ -393,7 +393,7 @@ def design_channel(plant: NamedSystem, channel: Channel,
 
     Parameters
     ----------
-    plant : StateSpace
+    plant : NamedSystem
         The channel's linear model (``longitudinal_statespace`` or ``lateral_statespace(...,
         extended=True)``); states not in ``channel.states`` are dropped.
     channel : Channel

@@ -245,7 +245,7 @@ def design_loops(models: Mapping[str, NamedSystem], names: Sequence[str] | None 
                  ) -> list[DesignedLoop]:
     """Design, build and evaluate the named loops (default: all) on the given plants.
 
-    ``models`` maps ``"longitudinal"`` and ``"lateral"`` (extended) to StateSpace plants;
+    ``models`` maps ``"longitudinal"`` and ``"lateral"`` (extended) to NamedSystem plants;
     a missing family makes its loops unavailable (KeyError). Loops that share inner loops
     are designed together once; the groups run in ``workers`` processes (default: one per
     available core). ``progress(name, done, total, seconds)`` is called as each loop is

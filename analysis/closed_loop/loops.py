@@ -340,13 +340,13 @@ def connect(loop: Interconnection) -> NamedSystem:
 def build_loop(plant: NamedSystem, feedbacks: Sequence[Feedback],
                gains: Mapping[str, Gains], actuator_lags: Mapping[str, float], *,
                break_at: str | None = None) -> NamedSystem:
-    """Return the closed loop (or the loop broken at one actuator command) as a StateSpace.
+    """Return the closed loop (or the loop broken at one actuator command) as a NamedSystem.
 
     The blocks and signals are :func:`loop_blocks`'s, joined by :func:`connect`.
 
     Parameters
     ----------
-    plant : StateSpace
+    plant : NamedSystem
         Named plant (inputs such as ``delta_a``; outputs including every ``measured``).
     feedbacks : sequence of Feedback
         The channel's feedback paths.
@@ -362,7 +362,7 @@ def build_loop(plant: NamedSystem, feedbacks: Sequence[Feedback],
 
     Returns
     -------
-    StateSpace
+    NamedSystem
         Closed loop: inputs are the external commands ``{measured}_ref``, the input
         disturbances ``d_{input}`` and the output disturbances ``d_{measured}``; outputs are
         the plant outputs, the errors ``{measured}_error``, and actuator commands and

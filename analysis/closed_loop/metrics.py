@@ -503,7 +503,7 @@ def evaluate_loop(closed_loop: NamedSystem, opened: dict[str, NamedSystem], *,
 
     Parameters
     ----------
-    closed_loop : StateSpace
+    closed_loop : NamedSystem
         Closed loop with named inputs ``command`` and ``disturbance`` and output ``output``.
     opened : dict
         Break point name -> G with L = −G (see

@@ -120,7 +120,7 @@ def build_report(models: Mapping[str, Any], names: Sequence[str] | None, *,
 
     Parameters
     ----------
-    models : mapping of str to control.StateSpace
+    models : mapping of str to NamedSystem
         ``"longitudinal"`` and ``"lateral"`` (extended) plants; either may be missing.
     names : sequence of str or None
         Loops to design (None: all).
