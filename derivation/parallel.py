@@ -4,9 +4,9 @@
 other. The child inherits this process as it is, sympy's caches and everything derived so
 far included, so the work both parts share is done once, before; it sends its result back
 pickled through a pipe. The derivation is deterministic, so the result is the same
-whichever process computed it. Where ``os.fork`` is missing or fails, where other threads
-run, or where the child fails for any reason, this process runs the child's function
-itself: an error is then raised here, with its ordinary traceback.
+whichever process computed it. Where ``os.fork`` is missing or fails, or the child fails
+for any reason, this process runs the child's function itself: an error is then raised
+here, with its ordinary traceback.
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ from __future__ import annotations
 import os
 import pickle
 import signal
-import threading
 from collections.abc import Callable
 from typing import TypeVar
 
@@ -69,9 +68,7 @@ def both(here: Callable[[], Here], there: Callable[[], There], *,
     >>> both(lambda: "here", lambda: sum(range(10)))
     ('here', 45)
     """
-    # A fork copies only the calling thread: with others running, a lock one of them held
-    # stays locked in the child for ever. Both parts run here then, as where fork fails.
-    if processes < 2 or not hasattr(os, "fork") or threading.active_count() > 1:
+    if processes < 2 or not hasattr(os, "fork"):
         return here(), there()
     read_end, write_end = os.pipe()
     try:

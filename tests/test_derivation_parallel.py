@@ -96,18 +96,7 @@ def test_two_processes_render_the_same_files_as_one(tmp_path, monkeypatch):
 
 
 @forking
-def test_with_other_threads_or_a_failing_fork_both_parts_run_here(monkeypatch):
-    import threading
-
-    stop = threading.Event()
-    worker = threading.Thread(target=stop.wait)
-    worker.start()
-    try:
-        assert parallel.both(os.getpid, os.getpid) == (os.getpid(), os.getpid())
-    finally:
-        stop.set()
-        worker.join()
-
+def test_with_a_failing_fork_both_parts_run_here(monkeypatch):
     def no_fork() -> int:
         raise BlockingIOError(11, "Resource temporarily unavailable")
 
