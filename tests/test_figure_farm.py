@@ -165,16 +165,18 @@ def test_what_was_printed_comes_out_once_and_children_inherit_matplotlib(tmp_pat
     # stdout to a file is block-buffered and each child flushes what it inherits when it
     # ends: the buffer must be empty when a child is forked (multiprocessing flushes it).
     # A fresh interpreter, which has not imported matplotlib: the farm imports it before
-    # the first child, so that no child imports it again.
+    # the first child, so that no child imports it again. Two children share the file, so
+    # each writes its line in one system call: print's two writes could interleave.
     script = (
-        "import sys\n"
+        "import os, sys\n"
         "from test_figure_farm import _plain_figure\n"
         "from smallpert.analysis.documents.figure_cache import FigureMemory\n"
         "from smallpert.analysis.documents.figure_farm import FigureFarm\n"
         "from smallpert.analysis.documents.figures import figure_svg\n"
         "def draw():\n"
         "    found = 'matplotlib.backends.backend_svg' in sys.modules\n"
-        "    print('found matplotlib' if found else 'imports matplotlib', flush=True)\n"
+        "    line = 'found matplotlib' if found else 'imports matplotlib'\n"
+        "    os.write(sys.stdout.fileno(), (line + '\\n').encode())\n"
         "    return _plain_figure()\n"
         "print('printed before the farm', 'matplotlib' in sys.modules)\n"
         "with FigureFarm(('svg',), workers=2) as farm:\n"
