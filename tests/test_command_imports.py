@@ -75,3 +75,25 @@ def test_a_cached_handout_loads_neither_matplotlib_nor_scipy(tmp_path):
     _loaded(["handout", "--out", "first"], tmp_path, env)
     loaded = _loaded(["handout", "--out", "second"], tmp_path, env)
     assert not loaded & {"matplotlib", "scipy", "control", "sympy"}
+
+
+@pytest.mark.parametrize("command, collector_on", [
+    ("derive", False), ("verify", False), ("modes", True), ("analyze", True),
+    ("handout", True), ("sweep", True)])
+def test_the_program_runs_only_the_symbolic_commands_without_the_cyclic_collector(
+        command, collector_on, monkeypatch):
+    # derive and verify build sympy trees, which hold no cycle; a command that draws
+    # figures needs the collector (matplotlib's figures are freed only by it).
+    import gc
+
+    from smallpert.analysis import cli
+
+    seen = []
+    monkeypatch.setattr(cli, "main", lambda arguments: seen.append(gc.isenabled()) or 2)
+    monkeypatch.setattr(sys, "argv", ["smallpert", command, "f104a"])
+    try:
+        with pytest.raises(SystemExit) as ended:
+            cli.run()
+    finally:
+        gc.enable()
+    assert ended.value.code == 2 and seen == [collector_on]
