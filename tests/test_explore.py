@@ -136,8 +136,10 @@ def test_browser_roots_equal_numpys_at_1000_random_derivative_sets(browser, f104
           f"roots held to their error bound instead")
 
 
-def python_rating(p_long: dict, p_lat: dict, context: dict, spec) -> tuple[dict, dict]:
-    """Mode names per family and Level per criterion, by smallpert's Python modules."""
+def python_rating(p_long: dict, p_lat: dict, context: dict,
+                  spec) -> tuple[dict, dict, dict]:
+    """Mode names per family, Level per criterion and its deciding limit ([Level,
+    quantity], None when not rated), by smallpert's Python modules."""
     from smallpert.analysis.flying_qualities import rate
     from smallpert.analysis.flying_qualities.metrics import metrics_from_modes
     from smallpert.analysis.linear.load_factor import handling_figures
@@ -151,7 +153,9 @@ def python_rating(p_long: dict, p_lat: dict, context: dict, spec) -> tuple[dict,
                                  load_factor_per_alpha=n_alpha)
     rating = rate(metrics, context["class"], context["category"], context["phase"], spec)
     return ({f: list(m.names()) for f, m in modes.items()},
-            {r.key: r.level or 0 for r in rating.ratings})
+            {r.key: r.level or 0 for r in rating.ratings},
+            {r.key: None if r.deciding is None else [r.deciding.level, r.deciding.quantity]
+             for r in rating.ratings})
 
 
 @pytest.mark.parametrize("factors", [None, (-2.0, 4.0)], ids=["slider-range", "coupled"])
@@ -174,14 +178,17 @@ def test_browser_names_and_levels_equal_pythons_at_300_random_sets(browser, f104
             "(() => " + json.dumps(merged) + ".map((v) => { const r = explorer.compute(v);"
             " return {names: Object.fromEntries(Object.entries(r.families).map(([f, x]) =>"
             " [f, x.modes.map((m) => m.name)])),"
-            " levels: Object.fromEntries(r.ratings.map((x) => [x.key, x.level]))}; }))()")
+            " levels: Object.fromEntries(r.ratings.map((x) => [x.key, x.level])),"
+            " deciding: Object.fromEntries(r.ratings.map((x) => [x.key, x.deciding ?"
+            " [x.deciding.level, x.deciding.quantity] : null]))}; }))()")
     spec = load_specification()
     changed, seen = set(), set()
     for i, page in enumerate(pages):
-        names, levels = python_rating(sets["longitudinal"][i], sets["lateral"][i],
-                                      data["context"], spec)
+        names, levels, deciding = python_rating(sets["longitudinal"][i], sets["lateral"][i],
+                                                data["context"], spec)
         assert page["names"] == names, (i, page, names)
         assert page["levels"] == levels, (i, page, levels)
+        assert page["deciding"] == deciding, (i, page, deciding)
         changed.update(f"{k}:{v}" for k, v in levels.items())
         seen.update(n for family in names.values() for n in family)
     # The sets reach several Levels of several criteria (and, beyond the sliders, every mode).
@@ -280,9 +287,11 @@ def agree_with_modes(state: dict, python: dict) -> None:
     assert dict(state["levels"]) == levels
     # The deciding limit shown is the one `smallpert modes` prints for each criterion.
     for rating, c in zip(state["exact"]["ratings"], criteria, strict=True):
-        if c["limit"] is not None:
-            assert rating["deciding"]["quantity"] == c["limit"]["quantity"], (rating, c)
-            assert rating["deciding"]["value"] == pytest.approx(c["limit"]["value"], rel=1e-12)
+        if c["deciding"] is not None:
+            assert (rating["deciding"]["quantity"], rating["deciding"]["level"]) == (
+                c["deciding"]["quantity"], c["deciding"]["level"]), (rating, c)
+            assert rating["deciding"]["value"] == pytest.approx(c["deciding"]["value"],
+                                                                rel=1e-12)
     assert LEVEL_TEXT[python["flying_qualities"]["level"]] in state["overall"]
 
 

@@ -534,8 +534,44 @@ def test_rating_reports_are_computed_from_the_same_numbers():
     text = result.to_markdown()
     assert "| Lateral-directional oscillations (Dutch roll) | worse than Level 3 |" in text
     # The row as the report prints it (format check); −0.0344 is [recomputed_modes] ζ_d.
-    assert "dutch_roll_damping > 0 | -0.0344 | -0.0344 |" in text
+    assert "dutch_roll_damping > 0 (Level 3) | -0.0344 | -0.0344 |" in text
     assert NOT_RATED not in {r["level"] for r in record["criteria"]}
+
+
+def test_every_printed_row_has_a_margin_that_agrees_with_its_verdict():
+    # The printed row explains its verdict: at Level 1 the deciding limit holds (margin ≥ 0),
+    # below Level 1 it is a limit missed (margin < 0, or 0 on a strict bound), named with its
+    # Level. Every condition of the built-in aircraft, for every class and category: the
+    # Boeing 747's FC9 Dutch roll (ζ_d·ω_nd 0.033 under Level 2's 0.05) once printed "Level 3"
+    # beside the Level 3 ω_nd limit it met, +0.547 rad/s.
+    from smallpert.analysis.aircraft import load_aircraft
+    from smallpert.analysis.flying_qualities.condition import rate_condition
+
+    levels_seen = set()
+    for name in ("f104a", "nt33a", "b747"):
+        aircraft = load_aircraft(name)
+        for condition in aircraft.conditions.values():
+            for cls in ("I", "II-L", "III", "IV"):
+                for category in "ABC":
+                    rating = rate_condition(condition, aircraft_class=cls, category=category,
+                                            phase=None).rating
+                    for r, row in zip(rating.ratings, rating.table_rows(), strict=True):
+                        if r.level is None:
+                            assert row[2:5] == ("", "", ""), row
+                            continue
+                        levels_seen.add(r.level)
+                        limit, margin = row[2], row[4]
+                        first = margin.replace("\u2212", "-")[:1]
+                        if r.level == 1:
+                            assert first == "+" or margin.startswith("infinite"), row
+                            assert "(Level" not in limit, row
+                        else:
+                            shown = 3 if r.level == W else r.level - 1
+                            assert first == "-" or (margin.startswith("+0") and
+                                                    r.deciding.exclusive), row
+                            assert limit.endswith(f" (Level {shown})"), row
+                            assert r.deciding.level == shown and not r.deciding.met, row
+    assert levels_seen == {1, 2, 3, W}, levels_seen
 
 
 def test_package_map_example_runs():

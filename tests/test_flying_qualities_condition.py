@@ -22,9 +22,11 @@ from smallpert.analysis.flying_qualities.condition import rate_condition
 
 
 def _deciding(result, key):
+    # What the tables print: the criterion's Level, then its deciding limit (the Level it
+    # belongs to, quantity, bound, value) and paragraph.
     rating = result.rating[key]
-    c = rating.limit
-    return rating.level, c.quantity, c.bound, c.value, rating.paragraph
+    c = rating.deciding
+    return rating.level, c.level, c.quantity, c.bound, c.value, rating.paragraph
 
 
 def test_nt33a_power_approach_from_its_file_with_the_limits_used():
@@ -46,16 +48,16 @@ def test_nt33a_power_approach_from_its_file_with_the_limits_used():
     assert result.control_anticipation_parameter / 0.392 - 1 == pytest.approx(0.017, abs=0.002)
     # Level, deciding limit (quantity, bound, value) and paragraph of each criterion,
     # Category C, Class IV:
-    assert _deciding(result, "phugoid") == (1, "phugoid_damping", "min", 0.04, "3.2.1.2")
+    assert _deciding(result, "phugoid") == (1, 1, "phugoid_damping", "min", 0.04, "3.2.1.2")
     assert _deciding(result, "short_period_frequency") == (   # Figure 3 floor, nearest limit
-        1, "short_period_frequency", "min", 0.86, "3.2.2.1.1")
+        1, 1, "short_period_frequency", "min", 0.86, "3.2.2.1.1")
     assert _deciding(result, "short_period_damping") == (      # Table IV: 0.35 ≤ ζ ≤ 1.30
-        1, "short_period_damping", "max", 1.30, "3.2.2.1.2")
-    assert _deciding(result, "dutch_roll") == (                # Table VI Level 2: ζω > 0.05
-        2, "dutch_roll_zeta_omega", "min", 0.05, "3.3.1.1")
-    assert result.rating["dutch_roll"].missed.value == 0.15    # Level 1: ζω > 0.15
-    assert _deciding(result, "roll_mode") == (1, "roll_time_constant", "max", 1.0, "3.3.1.2")
-    assert _deciding(result, "spiral") == (1, "spiral_time_to_double", "min", 12.0, "3.3.1.3")
+        1, 1, "short_period_damping", "max", 1.30, "3.2.2.1.2")
+    assert _deciding(result, "dutch_roll") == (                # Table VI Level 1: ζω > 0.15
+        2, 1, "dutch_roll_zeta_omega", "min", 0.15, "3.3.1.1")  # missed, so Level 2
+    assert result.rating["dutch_roll"].limit.value == 0.05     # Level 2's nearest: ζω > 0.05
+    assert _deciding(result, "roll_mode") == (1, 1, "roll_time_constant", "max", 1.0, "3.3.1.2")
+    assert _deciding(result, "spiral") == (1, 1, "spiral_time_to_double", "min", 12.0, "3.3.1.3")
     assert result.metrics.spiral_time_to_double == math.inf   # convergent spiral
     assert result.level == 2
 
@@ -79,15 +81,15 @@ def test_f104a_power_approach_with_class_and_category_given(tmp_path):
     assert from_file.context_source == {"class": "aircraft file", "category": "aircraft file",
                                         "phase": "aircraft file"}
     assert from_file.level == result.level
-    assert _deciding(result, "phugoid") == (1, "phugoid_damping", "min", 0.04, "3.2.1.2")
+    assert _deciding(result, "phugoid") == (1, 1, "phugoid_damping", "min", 0.04, "3.2.1.2")
     assert _deciding(result, "short_period_frequency") == (   # n/α 4.64 ≥ 2.7
-        1, "load_factor_per_alpha", "min", 2.7, "3.2.2.1.1")
+        1, 1, "load_factor_per_alpha", "min", 2.7, "3.2.2.1.1")
     assert _deciding(result, "short_period_damping") == (      # ζsp 0.323 ≥ 0.25, < 0.35
-        2, "short_period_damping", "min", 0.25, "3.2.2.1.2")
+        2, 1, "short_period_damping", "min", 0.35, "3.2.2.1.2")
     assert _deciding(result, "dutch_roll") == (                # ζd −0.0344: not > 0
-        WORSE_THAN_LEVEL_3, "dutch_roll_damping", "min", 0.0, "3.3.1.1")
-    assert _deciding(result, "roll_mode") == (1, "roll_time_constant", "max", 1.0, "3.3.1.2")
-    assert _deciding(result, "spiral") == (1, "spiral_time_to_double", "min", 12.0, "3.3.1.3")
+        WORSE_THAN_LEVEL_3, 3, "dutch_roll_damping", "min", 0.0, "3.3.1.1")
+    assert _deciding(result, "roll_mode") == (1, 1, "roll_time_constant", "max", 1.0, "3.3.1.2")
+    assert _deciding(result, "spiral") == (1, 1, "spiral_time_to_double", "min", 12.0, "3.3.1.3")
     assert result.rating["spiral"].limit.measured == pytest.approx(850, rel=0.01)
     record = result.to_json()
     assert set(record) == {"aircraft", "condition", "specification", "class", "category",

@@ -256,7 +256,7 @@ def test_the_report_rates_the_condition_or_says_why_not(analysis):
     rating = rate_condition(analysis.flight_condition)
     text = markdown_report(analysis, summary_dict(analysis, [], rating), rating)
     rows = table_after(text, "## Flying qualities (MIL-F-8785C)")
-    assert rows[0] == ["criterion", "verdict", "limit", "measured", "margin", "source"]
+    assert rows[0] == ["criterion", "verdict", "deciding limit", "measured", "margin", "source"]
     assert [r[1] for r in rows[1:]] == [x.verdict for x in rating.rating.ratings]
     assert "worse than Level 3, from Lateral-directional oscillations" in text
     summary = summary_dict(analysis, [], None, "no airplane class: expected key 'class'")

@@ -151,7 +151,7 @@ var explorer = (function () {
   function levelTable(result) {
     if (!DATA.context) return `<p id="overall">not rated: ${DATA.unrated}</p>`;
     const rows = result.ratings.map((r) => {
-      const d = r.deciding, detail = r.level === 0 ? r.reason : d ? `${d.quantity} ${d.bound === "min" ? (d.exclusive ? ">" : "≥") : (d.exclusive ? "<" : "≤")} ${fmt(d.value)}: ${fmt(d.measured)}` : "";
+      const d = r.deciding, detail = r.level === 0 ? r.reason : d ? `${d.quantity} ${d.bound === "min" ? (d.exclusive ? ">" : "≥") : (d.exclusive ? "<" : "≤")} ${fmt(d.value)}${d.level === r.level ? "" : ` (Level ${d.level})`}: ${fmt(d.measured)}` : "";
       return `<tr data-criterion="${r.key}" class="L${r.level}"><td>${DATA.criteria.find((c) => c.key === r.key).title}</td><td class="verdict">${LEVEL[r.level]}</td><td>${detail || ""}</td></tr>`;
     }).join("");
     return `<table id="levels"><thead><tr><th>criterion (MIL-F-8785C, Class ${DATA.context.class}, Category ${DATA.context.category})</th><th>verdict</th><th>deciding limit: measured</th></tr></thead><tbody>${rows}</tbody></table><p id="overall">Level of the condition (its worst criterion): <b>${LEVEL[result.level]}</b></p>`;

@@ -175,7 +175,9 @@ var EXPLORER_MODES = (function () {
   }
 
   // One criterion against its three emitted rows (levels._rate_criterion): the best Level
-  // whose limits all hold, 4 for worse than Level 3, 0 for not rated.
+  // whose limits all hold, 4 for worse than Level 3, 0 for not rated. Its deciding limit
+  // (levels.CriterionRating.deciding): at Level 1 the one nearest to failing, at Level 2
+  // or 3 the most missed of the Level above, worse than Level 3 the most missed of Level 3.
   function rateCriterion(c, q, why, cls) {
     const relative = (m, v) => (v !== 0 ? m / Math.abs(v) : m !== 0 ? Math.sign(m) * Infinity : 0);
     const least = (checks) => checks.reduce((a, b) => (a === null || b.relative < a.relative ? b : a), null);
@@ -198,9 +200,9 @@ var EXPLORER_MODES = (function () {
           if (ok !== null && ok >= ce.value) met = true;
         }
         const margin = l.bound === "min" ? x - v : v - x;
-        return { quantity: l.quantity, bound: l.bound, exclusive: l.exclusive, value: v, measured: x, margin, relative: relative(margin, v), met };
+        return { level: row.level, quantity: l.quantity, bound: l.bound, exclusive: l.exclusive, value: v, measured: x, margin, relative: relative(margin, v), met };
       });
-      if (checks.every((k) => k.met)) return { key: c.key, title: c.title, level: row.level, deciding: least(checks) };
+      if (checks.every((k) => k.met)) return { key: c.key, title: c.title, level: row.level, deciding: row.level === 1 ? least(checks) : least(failedLast) };
       failedLast = checks.filter((k) => !k.met);
     }
     return { key: c.key, title: c.title, level: 4, deciding: least(failedLast) };

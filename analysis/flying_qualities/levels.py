@@ -4,8 +4,12 @@
 an airplane class, a flight-phase category and optionally a flight phase, criterion by
 criterion (phugoid, short-period frequency and damping, Dutch roll, roll mode, spiral). Each
 :class:`CriterionRating` gives the Level (1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`; ``None``
-with a reason when not rated), the limit that decided it with its margin, the limit of the
-better Level that was missed, the paragraph, table or figure and page.
+with a reason when not rated), its limit nearest to failing, the limit of the better Level
+that was missed, the paragraph, table or figure and page. What a table shows is the
+:attr:`~CriterionRating.deciding` limit, the one that placed the criterion at its Level:
+at Level 1 the limit nearest to failing (a margin of zero or more), at Level 2 or 3 the
+missed limit of the Level above (a negative margin: why it is not better), worse than
+Level 3 the Level 3 limit most violated.
 
 The decision rule, shared with :mod:`.batched` (which must agree with this module exactly):
 for Level 1, 2, 3 in turn, if a quantity the Level's limits need is missing the criterion is
@@ -21,6 +25,8 @@ Examples
 >>> r = result["roll_mode"]
 >>> r.verdict, r.limit.describe(), round(r.limit.margin, 3), r.missed.describe()
 ('Level 2', 'roll_time_constant ≤ 1.4', 0.2, 'roll_time_constant ≤ 1')
+>>> r.deciding_text(), round(r.deciding.margin, 3)
+('roll_time_constant ≤ 1 (Level 1)', -0.2)
 """
 
 from __future__ import annotations
@@ -148,6 +154,25 @@ class CriterionRating:
         return NOT_RATED if self.level is None else self.level
 
     @property
+    def deciding(self) -> LimitCheck | None:
+        """The limit that placed the criterion at its Level: the one a table shows.
+
+        Level 1: its limit nearest to failing (every limit of Level 1 holds). Level 2 or 3:
+        the limit of the Level above most violated (why the criterion is not better; the
+        Level's own limits all hold). Worse than Level 3: the Level 3 limit most violated.
+        None when not rated. Its margin is negative exactly when the Level is not 1.
+        """
+        return self.missed if self.level in (2, 3) else self.limit
+
+    def deciding_text(self) -> str:
+        """The deciding limit as text, its Level named when it is not the verdict's own
+        (``"roll_time_constant ≤ 1 (Level 1)"`` for a Level 2 roll mode); "" if not rated."""
+        c = self.deciding
+        if c is None:
+            return ""
+        return c.describe() + ("" if c.level == self.level else f" (Level {c.level})")
+
+    @property
     def verdict(self) -> str:
         """Return "Level 2", "worse than Level 3" or "not rated: <reason>"."""
         return f"not rated: {self.reason}" if self.level is None else level_name(self.level)
@@ -159,6 +184,7 @@ class CriterionRating:
                 "citation": self.citation,
                 "limit": None if self.limit is None else self.limit.to_json(),
                 "missed": None if self.missed is None else self.missed.to_json(),
+                "deciding": None if self.deciding is None else self.deciding.to_json(),
                 "reason": self.reason, "notes": list(self.notes)}
 
 
@@ -191,15 +217,16 @@ class FlyingQualitiesRating:
                 "criteria": [r.to_json() for r in self.ratings]}
 
     #: Headings of :meth:`table_rows`.
-    TABLE_HEADER = ("criterion", "verdict", "limit", "measured", "margin", "source")
+    TABLE_HEADER = ("criterion", "verdict", "deciding limit", "measured", "margin", "source")
 
     def table_rows(self) -> list[tuple[str, ...]]:
-        """Return one row of text per criterion (columns of :attr:`TABLE_HEADER`)."""
+        """Return one row of text per criterion (columns of :attr:`TABLE_HEADER`), with its
+        :attr:`~CriterionRating.deciding` limit: a negative margin below Level 1."""
         rows: list[tuple[str, ...]] = []
         for r in self.ratings:
-            c = r.limit
+            c = r.deciding
             unit = "" if c is None or c.unit == "1" else f" {c.unit}"
-            cells = ("", "", "") if c is None else (c.describe(), _shown(c.measured),
+            cells = ("", "", "") if c is None else (r.deciding_text(), _shown(c.measured),
                                                     _shown(c.margin, "+.3g", unit, ""))
             rows.append((r.title, r.verdict, *cells, r.citation))
         return rows

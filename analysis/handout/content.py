@@ -392,8 +392,10 @@ def flying_qualities_section(context: HandoutContext) -> Section:
     return Section("Flying qualities", [
         Paragraph(Text(f"The condition rated against MIL-F-8785C for Class {r.aircraft_class}, "
                        f"Category {r.category}{phase}: each criterion's Level, the limit that "
-                       "decided it (for a Level, the limit nearest to failing; for a missed "
-                       "Level, the one missed) and the paragraph of the specification.")),
+                       "decided it (at Level 1, its limit nearest to failing; at Level 2 or "
+                       "3, the limit of the Level above that it misses; worse than Level 3, "
+                       "the Level 3 limit most missed) and the paragraph of the "
+                       "specification.")),
         rating_document.figure_items(rating),
         rating_document.rating_table(
             rating, Text(f"MIL-F-8785C Levels of {context.aircraft.name}, condition "

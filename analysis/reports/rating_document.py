@@ -3,7 +3,9 @@
 ``smallpert analyze``'s report (:mod:`smallpert.analysis.reports.linear_document`) and the
 teaching handout (:mod:`smallpert.analysis.handout.content`) show the same rating from here:
 the context (class, category, phase), n/α and the two CAPs, and one row per criterion with
-its Level and the limit that decided it, written as math (ζ_d > 0). The rating itself is
+its Level and the limit that decided it (its
+:attr:`~smallpert.analysis.flying_qualities.levels.CriterionRating.deciding` limit: below
+Level 1, the missed limit of the Level above), written as math (ζ_d > 0). The rating itself is
 :func:`smallpert.analysis.flying_qualities.condition.rate_condition`.
 """
 
@@ -33,21 +35,25 @@ LIMIT_SYMBOLS = {
     "spiral_time_to_double": r"T_{2,s}"}
 
 
-def limit_math(check: Any) -> Inline:
+def limit_math(check: Any, *, name_level: bool = False) -> Inline:
     """Return a limit as math, e.g. ζ_d > 0, with its unit; the name where no symbol is known.
 
     Parameters
     ----------
     check : LimitCheck
         The deciding limit of a criterion's rating.
+    name_level : bool
+        Follow it with its Level, "(Level 1)": for a limit of another Level than the
+        verdict's (the missed limit that keeps a criterion at Level 2 or 3).
     """
+    tag = f" (Level {check.level})" if name_level else ""
     name = LIMIT_SYMBOLS.get(check.quantity)
     if name is None:
-        return Text(check.describe())
+        return Text(check.describe() + tag)
     relation = {("min", False): r"\ge", ("min", True): ">", ("max", False): r"\le",
                 ("max", True): "<"}[(check.bound, check.exclusive)]
     unit = "" if check.unit == "1" else f" {check.unit}"
-    return [Math(f"{name} {relation} {latex_number(check.value)}"), Text(unit)]
+    return [Math(f"{name} {relation} {latex_number(check.value)}"), Text(unit + tag)]
 
 
 def figure_items(rating: Any) -> ItemList:
@@ -88,13 +94,14 @@ def rating_table(rating: Any, caption: Inline, *, short: bool = False) -> Table:
     >>> from smallpert.analysis.flying_qualities.condition import rate_condition
     >>> table = rating_table(rate_condition(load_aircraft("f104a").condition()), "Levels")
     >>> [cell[0].value for cell in table.header]
-    ['criterion', 'verdict', 'limit', 'measured', 'margin', 'source']
+    ['criterion', 'verdict', 'deciding limit', 'measured', 'margin', 'source']
     """
     r = rating.rating
     rows: list[list[Inline]] = []
     for x, text in zip(r.ratings, r.table_rows(), strict=True):
-        c = x.limit
-        limit: Inline = Text("") if c is None else limit_math(c)
+        c = x.deciding
+        limit: Inline = (Text("") if c is None  # a missed limit of the Level above named so
+                         else limit_math(c, name_level=c.level != x.level))
         if short:
             unit = "" if c is None or c.unit == "1" else f" {c.unit}"
             measured = Text("" if c is None or c.measured is None
