@@ -9,7 +9,13 @@ import sys
 import pytest
 
 from smallpert.analysis.aircraft import load_aircraft
-from smallpert.analysis.documents.figure_cache import FigureCache, canonical_digest, figure_cache
+from smallpert.analysis.documents import figure_cache as figure_cache_module
+from smallpert.analysis.documents.figure_cache import (
+    FigureCache,
+    canonical_digest,
+    figure_cache,
+    prune,
+)
 from smallpert.analysis.linear.condition import analyze_condition
 from smallpert.analysis.reports.linear_report import write_report
 
@@ -116,3 +122,53 @@ def test_a_handout_from_the_cache_is_the_handout_computed_afresh(tmp_path, monke
     assert main(["handout", "--format", "md", "--out", str(tmp_path / "c")]) == 0
     assert ", 0 made (cache key" in capsys.readouterr().out  # nothing computed or drawn
     assert _files(tmp_path / "a") == _files(tmp_path / "b") == _files(tmp_path / "c")
+
+
+def _key_folder(directory, key, size, age, now):
+    folder = directory / key
+    folder.mkdir(parents=True)
+    (folder / "bode-0.svg").write_bytes(b"x" * size)
+    os.utime(folder, (now - age, now - age))
+    return folder
+
+
+def test_the_cache_is_pruned_least_recently_used_first_and_only_its_own_folders(tmp_path):
+    import time
+
+    now = time.time()
+    old, older, oldest, current, recent = ("a" * 24, "b" * 24, "c" * 24, "d" * 24, "e" * 24)
+    for key, age in ((old, 2_000), (older, 3_000), (oldest, 4_000), (current, 5_000),
+                     (recent, 10)):
+        _key_folder(tmp_path, key, 1000, age, now)
+    # not the cache's: a folder of another name, a file, and a link to a key folder
+    (tmp_path / "notes").mkdir()
+    (tmp_path / "notes" / "big.bin").write_bytes(b"y" * 10_000)
+    (tmp_path / "readme.txt").write_text("mine")
+    os.symlink(tmp_path / old, tmp_path / ("f" * 24))
+    # 5000 bytes in key folders; 3000 allowed: the two least recently used of those that
+    # may go (the current one and the one used 10 s ago may not) are removed
+    assert prune(tmp_path, keep=current, limit=3000, now=now) == [oldest, older]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        [old, current, recent, "notes", "readme.txt", "f" * 24])
+    assert (tmp_path / "notes" / "big.bin").stat().st_size == 10_000
+    # under the limit: nothing goes; a limit of zero leaves the current and recent ones
+    assert prune(tmp_path, keep=current, limit=3000, now=now) == []
+    assert prune(tmp_path, keep=current, limit=0, now=now) == [old]
+    assert {p.name for p in tmp_path.iterdir()} >= {current, recent}
+    assert prune(tmp_path / "missing", keep=current) == []
+
+
+def test_opening_the_cache_marks_the_report_used_and_prunes_the_rest(tmp_path, monkeypatch,
+                                                                     fc1):
+    import time
+
+    now = time.time()
+    monkeypatch.setenv("SMALLPERT_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(figure_cache_module, "CACHE_LIMIT_BYTES", 1500)
+    key = FigureCache(("smallpert analyze", fc1)).key
+    mine = _key_folder(tmp_path, key, 1000, 9_000, now)  # the oldest, but this report's
+    other = _key_folder(tmp_path, "0" * 24, 1000, 1_000, now)
+    cache = figure_cache(("smallpert analyze", fc1))
+    assert cache is not None and cache.key == key
+    assert mine.is_dir() and not other.exists()
+    assert now - mine.stat().st_mtime < 60  # marked as used: the next run keeps it longest

@@ -19,7 +19,10 @@ A :class:`CachedFigure` stands where a matplotlib figure would in a document
 if it is there, otherwise the figure is drawn (once, whatever the number of formats) and
 rendered, and the bytes are stored. The cache is ``$SMALLPERT_CACHE_DIR`` if set, else
 ``$XDG_CACHE_HOME/smallpert`` or ``~/.cache/smallpert``, one folder per key; a folder that
-cannot be written only means no cache. Delete the folder to empty it; ``--no-cache`` on
+cannot be written only means no cache. It is kept under :data:`CACHE_LIMIT_BYTES`: when a
+command opens it (:func:`figure_cache`) and it holds more, the key folders used least
+recently go (:func:`prune`; an edited source file gives every report a new key, so the
+old folders would otherwise pile up). Delete the folder to empty it; ``--no-cache`` on
 the commands draws everything afresh and stores nothing (a :class:`FigureMemory`: each
 figure still drawn once and rendered once per format, in memory).
 
@@ -45,7 +48,10 @@ import hashlib
 import importlib.util
 import json
 import os
+import re
+import shutil
 import struct
+import time
 from collections.abc import Callable
 from enum import Enum
 from functools import cached_property, lru_cache
@@ -55,8 +61,8 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from smallpert.analysis.documents.figure_farm import FigureFarm
 
-__all__ = ["CachedFigure", "FigureCache", "FigureMemory", "cache_directory",
-           "canonical_digest", "figure_cache"]
+__all__ = ["CACHE_LIMIT_BYTES", "CachedFigure", "FigureCache", "FigureMemory",
+           "cache_directory", "canonical_digest", "figure_cache", "prune"]
 
 _PACKAGE = Path(__file__).resolve().parents[2]
 
@@ -185,9 +191,86 @@ def _feed(digest: Any, value: Any, seen: dict[int, int]) -> None:
         update(b")")
 
 
+#: The most the cache folder holds after :func:`prune` (a report's folder is 1-2 MB).
+CACHE_LIMIT_BYTES = 200 * 1024 * 1024
+#: A key folder used this recently (s) is never pruned: another run may be reading it.
+RECENT_SECONDS = 600.0
+_KEY = re.compile(r"[0-9a-f]{24}")
+
+
+def prune(directory: Path, keep: str, limit: int = CACHE_LIMIT_BYTES,
+          now: float | None = None) -> list[str]:
+    """Remove the key folders used least recently until ``directory`` holds ``limit`` bytes.
+
+    Only folders named as a key (24 hexadecimal digits, not links) are counted or removed,
+    whatever else the folder holds; never ``keep`` (the current report's) nor one used in
+    the last :data:`RECENT_SECONDS` (a folder's time is that of its last use: a stored
+    entry, or :func:`figure_cache` opening it). What cannot be read or removed is left;
+    a run that then misses an entry draws it again.
+
+    Parameters
+    ----------
+    directory : Path
+        The cache folder.
+    keep : str
+        The key of the report being made.
+    limit : int
+        Bytes the folder may hold afterwards.
+    now : float, optional
+        The time to count from (default: now), seconds since the epoch.
+
+    Returns
+    -------
+    list of str
+        The keys removed, least recently used first.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> for age, key in ((3000, "a" * 24), (2000, "b" * 24), (1000, "c" * 24)):
+    ...     _ = (folder / key).mkdir(), (folder / key / "f-0.svg").write_bytes(b"x" * 100)
+    ...     os.utime(folder / key, (time.time() - age,) * 2)
+    >>> [k[0] for k in prune(folder, keep="c" * 24, limit=150)]
+    ['a', 'b']
+    """
+    now = time.time() if now is None else now
+    folders: list[tuple[float, int, Path]] = []
+    kept = 0
+    try:
+        entries = list(os.scandir(directory))
+    except OSError:
+        return []
+    for entry in entries:
+        if not (_KEY.fullmatch(entry.name) and entry.is_dir(follow_symlinks=False)):
+            continue
+        try:
+            used = entry.stat(follow_symlinks=False).st_mtime
+            size = sum(f.stat(follow_symlinks=False).st_size for f in os.scandir(entry.path))
+        except OSError:
+            continue
+        if entry.name == keep or now - used < RECENT_SECONDS:
+            kept += size
+        else:
+            folders.append((used, size, Path(entry.path)))
+    total = kept + sum(size for _, size, _ in folders)
+    removed = []
+    for _used, size, folder in sorted(folders, key=lambda f: (f[0], f[2].name)):
+        if total <= limit:
+            break
+        shutil.rmtree(folder, ignore_errors=True)
+        if not folder.exists():
+            total -= size
+            removed.append(folder.name)
+    return removed
+
+
 def figure_cache(inputs: Any, enabled: bool = True,
                  farm: FigureFarm | None = None) -> FigureCache | None:
     """The cache of a report drawn from ``inputs``; None if disabled or not hashable.
+
+    The report's folder, if there, is marked as used now, and the cache is pruned to
+    :data:`CACHE_LIMIT_BYTES` (:func:`prune`).
 
     Parameters
     ----------
@@ -201,9 +284,15 @@ def figure_cache(inputs: Any, enabled: bool = True,
     if not enabled:
         return None
     try:
-        return FigureCache(inputs, farm=farm)
+        cache = FigureCache(inputs, farm=farm)
     except TypeError:  # an input of a kind canonical_digest does not walk: draw afresh
         return None
+    try:
+        os.utime(cache.folder)
+    except OSError:  # not made yet (it is when the first entry is stored), or read-only
+        pass
+    prune(cache.directory, keep=cache.key, limit=CACHE_LIMIT_BYTES)
+    return cache
 
 
 class FigureCache:
