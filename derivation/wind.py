@@ -98,6 +98,29 @@ def _blocks_cached(states: tuple[str, ...]) -> tuple[sp.Matrix, sp.Matrix]:
     return P, Q
 
 
+def _changed(matrix: sp.Matrix, block: tuple[int, int], rows: sp.Matrix | None,
+             columns: sp.Matrix | None) -> sp.Matrix:
+    """Q·matrix·P with Q and P the identity but for the 2×2 ``rows`` and ``columns`` on
+    the ``block`` indices (None: the identity), as :func:`_blocks` gives them.
+
+    Only the two rows and two columns change, so they are the only ones computed: the
+    products of sympy matrices multiply every entry (a sixth of the wind forms' time).
+    """
+    result = matrix.copy()
+    i, j = block
+    if rows is not None:
+        for col in range(result.cols):
+            a, b = result[i, col], result[j, col]
+            result[i, col] = rows[0, 0] * a + rows[0, 1] * b
+            result[j, col] = rows[1, 0] * a + rows[1, 1] * b
+    if columns is not None:
+        for row in range(result.rows):
+            a, b = result[row, i], result[row, j]
+            result[row, i] = a * columns[0, 0] + b * columns[1, 0]
+            result[row, j] = a * columns[0, 1] + b * columns[1, 1]
+    return result
+
+
 def wind_form(body: Form) -> Form:
     """The flight-path form of a body-axis longitudinal form (same parameters and inputs).
 
@@ -115,11 +138,12 @@ def wind_form(body: Form) -> Form:
     >>> wind_form(forms()[0]).states
     ('V', 'alpha', 'q', 'theta')
     """
-    P, Q = _blocks(body.states)
-
-    M_, A_, B_ = (expand_cancel(m) for m in (Q * body.M * P, Q * body.A * P, Q * body.B))
+    block = body.states.index("u"), body.states.index("w")
+    T, T_inverse = _body_from_wind(), _wind_from_body()
+    M_, A_, B_ = (expand_cancel(_changed(m, block, T_inverse, T if k < 2 else None))
+                  for k, m in enumerate((body.M, body.A, body.B)))
     states = tuple(WIND_STATES.get(s, s) for s in body.states)
-    body_outputs = body.C * P
+    body_outputs = _changed(body.C, block, None, T)
     rows = [list(sp.eye(len(states)).row(k)) for k in range(len(states))]
     for name in _EXTRA_OUTPUTS:
         rows.append([lowest_terms(e) for e in body_outputs.row(body.outputs.index(name))])
