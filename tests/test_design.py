@@ -406,3 +406,31 @@ def test_every_channel_has_requirements_and_every_loop_is_covered():
     assert set(fc1_loops()) == set(LOOP_NAMES)
     for channel in CHANNELS:
         assert channel.role in ROLES
+
+
+def test_a_requirement_missed_by_a_hair_is_not_printed_as_met():
+    # 3 significant figures would print GM 5.9996 dB as "6 dB < 6 dB" and an overshoot of
+    # 20.0004 % as "20 % > 20 %"; a value printed beside its limit keeps the figures it needs.
+    from smallpert.analysis.beside import digits_beside
+    from smallpert.analysis.closed_loop.requirements import ATTITUDE, assess
+
+    record = {"closed_loop_stable": True, "gain_margin_db": 5.9996,
+              "lower_gain_margin_db": None, "phase_margin_deg": 50.0,
+              "overshoot_percent": 20.0004, "slowest_time_constant_s": 3.0,
+              "bandwidth_rad_s": 2.0, "steady_state_error_command": 0.0,
+              "steady_state_error_disturbance": 0.0, "command_step": 0.01745,
+              "disturbance_step": 0.01745}
+    reasons = [c.reason for c in assess(record, ATTITUDE) if not c.met]
+    assert reasons == ["GM 5.9996 dB < 6 dB", "overshoot 20.0004 % > 20 %"]
+    record.update(gain_margin_db=6.2, overshoot_percent=19.7)
+    assert all(c.met for c in assess(record, ATTITUDE))
+    # the rule: the fewest figures from 3 that print the value strictly on its own side
+    rng = np.random.default_rng(3)
+    for limit in (6.0, 45.0, 0.35, 1e-3, -6.0):
+        for gap in rng.choice([-1, 1], 200) * 10.0 ** rng.uniform(-9, 0, 200):
+            value = limit * (1 + gap)
+            n = digits_beside(value, limit)
+            shown = float(f"{value:.{n}g}")
+            assert shown != limit and (shown > limit) == (value > limit), (value, limit, n)
+            assert n == 3 or float(f"{value:.{n - 1}g}") == limit or (
+                (float(f"{value:.{n - 1}g}") > limit) != (value > limit)), (value, limit, n)

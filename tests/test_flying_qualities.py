@@ -560,8 +560,17 @@ def test_every_printed_row_has_a_margin_that_agrees_with_its_verdict():
                             assert row[2:5] == ("", "", ""), row
                             continue
                         levels_seen.add(r.level)
-                        limit, margin = row[2], row[4]
+                        limit, measured, margin = row[2], row[3], row[4]
                         first = margin.replace("\u2212", "-")[:1]
+                        c = r.deciding
+                        if not (measured.startswith("infinite")
+                                or (c.note or "").startswith("met through")):
+                            # the value as printed holds or misses its limit as it does
+                            shown = float(measured.replace("\u2212", "-"))
+                            holds = ((shown > c.value if c.exclusive else shown >= c.value)
+                                     if c.bound == "min" else
+                                     (shown < c.value if c.exclusive else shown <= c.value))
+                            assert holds == c.met, row
                         if r.level == 1:
                             assert first == "+" or margin.startswith("infinite"), row
                             assert "(Level" not in limit, row
@@ -581,3 +590,19 @@ def test_package_map_example_runs():
     import smallpert.analysis.flying_qualities as package
 
     assert doctest.testmod(package).failed == 0
+
+
+def test_a_value_just_short_of_its_limit_is_not_printed_as_the_limit():
+    # ζ_sp 0.349996 misses Level 1's 0.35 (Category C, Class IV) by 4e-6: at four figures it
+    # would print 0.35 beside "short_period_damping ≥ 0.35 (Level 1)" and Level 2.
+    from smallpert.analysis.flying_qualities.metrics import FlyingQualityMetrics
+
+    result = rate(FlyingQualityMetrics(short_period_damping=0.349996), "IV", "C")
+    rows = dict((row[0], row) for row in result.table_rows())
+    row = rows[result["short_period_damping"].title]
+    assert row[1:4] == ("Level 2", "short_period_damping ≥ 0.35 (Level 1)", "0.349996"), row
+    assert row[4].startswith("-4e-06"), row
+    # met by as little: printed above the limit, not on it
+    result = rate(FlyingQualityMetrics(short_period_damping=0.350004), "IV", "C")
+    row = dict((row[0], row) for row in result.table_rows())[result["short_period_damping"].title]
+    assert row[1] == "Level 1" and float(row[3]) > 0.35, row

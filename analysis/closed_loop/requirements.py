@@ -39,6 +39,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from smallpert.analysis.beside import digits_beside
+
 __all__ = ["ATTITUDE", "HEADING", "ROLES", "THRUST", "Check", "Requirements", "assess",
            "requirements_text"]
 
@@ -137,8 +139,9 @@ def assess(record: Mapping[str, Any], requirements: Requirements) -> list[Check]
                                 None if missing_ok else f"{label} does not exist"))
             return
         met = value <= limit + 1e-9 * max(1.0, abs(limit))
+        shown = f"{value:.{digits_beside(value, limit)}g}"  # never printed as the limit
         checks.append(Check(name, value, limit, unit, met,
-                            None if met else f"{label} {value:.3g}{unit} > {limit:g}{unit}"))
+                            None if met else f"{label} {shown}{unit} > {limit:g}{unit}"))
 
     def at_least(name: str, value: float | None, limit: float, unit: str, label: str,
                  missing_ok: bool = False) -> None:
@@ -148,8 +151,9 @@ def assess(record: Mapping[str, Any], requirements: Requirements) -> list[Check]
                                 None if missing_ok else f"{label} does not exist"))
             return
         met = value >= limit - 1e-9 * max(1.0, abs(limit))
+        shown = f"{value:.{digits_beside(value, limit)}g}"
         checks.append(Check(name, value, limit, unit, met,
-                            None if met else f"{label} {value:.3g}{unit} < {limit:g}{unit}"))
+                            None if met else f"{label} {shown}{unit} < {limit:g}{unit}"))
 
     at_least("gain_margin", record.get("gain_margin_db"), r.gain_margin_db, " dB", "GM",
              missing_ok=True)

@@ -96,6 +96,13 @@ var explorer = (function () {
 
   // ---- drawing -------------------------------------------------------------------------
   const fmt = (x, d = 4) => (x === null || x === undefined ? "—" : !Number.isFinite(x) ? (x > 0 ? "∞" : "−∞") : Number(x.toPrecision(d)).toString());
+  // Significant figures for a value beside its limit, never printed as the limit or past
+  // it (beside.digits_beside).
+  const digitsBeside = (x, limit, d = 4) => {
+    if (!Number.isFinite(x) || !Number.isFinite(limit) || x === limit) return d;
+    for (let n = d; n < 18; n++) { const s = Number(x.toPrecision(n)); if (s !== limit && (s > limit) === (x > limit)) return n; }
+    return 17;
+  };
   const COLORS = { "short period": "#1f77b4", "phugoid": "#ff7f0e", "pitch subsidence": "#17becf",
     "speed subsidence": "#bcbd22", "third oscillatory mode": "#8c564b", "roll": "#2ca02c",
     "dutch roll": "#d62728", "spiral": "#9467bd", "lateral phugoid": "#e377c2" };
@@ -151,7 +158,7 @@ var explorer = (function () {
   function levelTable(result) {
     if (!DATA.context) return `<p id="overall">not rated: ${DATA.unrated}</p>`;
     const rows = result.ratings.map((r) => {
-      const d = r.deciding, detail = r.level === 0 ? r.reason : d ? `${d.quantity} ${d.bound === "min" ? (d.exclusive ? ">" : "≥") : (d.exclusive ? "<" : "≤")} ${fmt(d.value)}${d.level === r.level ? "" : ` (Level ${d.level})`}: ${fmt(d.measured)}` : "";
+      const d = r.deciding, detail = r.level === 0 ? r.reason : d ? `${d.quantity} ${d.bound === "min" ? (d.exclusive ? ">" : "≥") : (d.exclusive ? "<" : "≤")} ${fmt(d.value)}${d.level === r.level ? "" : ` (Level ${d.level})`}: ${fmt(d.measured, digitsBeside(d.measured, d.value))}` : "";
       return `<tr data-criterion="${r.key}" class="L${r.level}"><td>${DATA.criteria.find((c) => c.key === r.key).title}</td><td class="verdict">${LEVEL[r.level]}</td><td>${detail || ""}</td></tr>`;
     }).join("");
     return `<table id="levels"><thead><tr><th>criterion (MIL-F-8785C, Class ${DATA.context.class}, Category ${DATA.context.category})</th><th>verdict</th><th>deciding limit: measured</th></tr></thead><tbody>${rows}</tbody></table><p id="overall">Level of the condition (its worst criterion): <b>${LEVEL[result.level]}</b></p>`;

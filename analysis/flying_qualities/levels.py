@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from smallpert.analysis.beside import digits_beside
 from smallpert.analysis.flying_qualities.metrics import QUANTITY_UNITS, FlyingQualityMetrics
 from smallpert.analysis.flying_qualities.tables import (
     Criterion,
@@ -226,7 +227,9 @@ class FlyingQualitiesRating:
         for r in self.ratings:
             c = r.deciding
             unit = "" if c is None or c.unit == "1" else f" {c.unit}"
-            cells = ("", "", "") if c is None else (r.deciding_text(), _shown(c.measured),
+            measured = "" if c is None else _shown(  # never printed as its limit
+                c.measured, f".{digits_beside(c.measured, c.value, 4)}g")
+            cells = ("", "", "") if c is None else (r.deciding_text(), measured,
                                                     _shown(c.margin, "+.3g", unit, ""))
             rows.append((r.title, r.verdict, *cells, r.citation))
         return rows
