@@ -425,3 +425,32 @@ def test_every_generated_javascript_form_equals_the_numpy_module(browser, tmp_pa
             # or a cosine may round differently in the two math libraries).
             np.testing.assert_allclose(np.array(js[label]), expected, rtol=1e-13, atol=1e-300,
                                        err_msg=f"{form}.{label}")
+
+
+def test_a_damping_ratio_just_short_of_its_limit_is_not_printed_as_the_limit(browser,
+                                                                             page_file):
+    # Mq bisected (the page's own model) until ζ_sp sits just under Level 1's 0.35 of
+    # Category C: four figures would print it as 0.35 beside the limit it misses.
+    with Chromium(browser, page_file.as_uri()) as chromium:
+        chromium.wait_for("document.querySelectorAll('#levels tbody tr').length > 0")
+        found = chromium.evaluate("""(() => {
+          const v = explorer.values;
+          const zeta = (mq) => { v.Mq = mq; return explorer.compute(v).ratings
+            .find((r) => r.key === "short_period_damping").deciding.measured; };
+          let lo = v.Mq, hi = 1.4 * v.Mq;
+          if (!(zeta(lo) < 0.35 && zeta(hi) > 0.35)) return null;
+          for (let i = 0; i < 80; i++) {
+            const mid = (lo + hi) / 2;
+            if (zeta(mid) < 0.35) lo = mid; else hi = mid;
+          }
+          const measured = zeta(lo);
+          explorer.render();
+          const row = document.querySelector('#levels tr[data-criterion="short_period_damping"]');
+          return { measured, verdict: row.cells[1].textContent, detail: row.cells[2].textContent };
+        })()""")
+    assert found is not None  # FC1's ζ_sp (0.323) and 1.4 Mq's straddle the limit
+    assert 0.35 - 1e-9 < found["measured"] < 0.35, found  # would print as 0.35 at 4 figures
+    assert found["verdict"] == "Level 2", found
+    head, printed = found["detail"].rsplit(": ", 1)
+    assert head == "short_period_damping ≥ 0.35 (Level 1)", found
+    assert float(printed) < 0.35, found
