@@ -65,12 +65,6 @@ def _body_from_wind() -> sp.Matrix:
     return body.jacobian([V, alpha]).xreplace(reference)
 
 
-def _blocks(states: tuple[str, ...]) -> tuple[sp.Matrix, sp.Matrix]:
-    """P (body states from wind states) and Q = P⁻¹ restricted to the rows it solves."""
-    P, Q = _blocks_cached(states)
-    return P.copy(), Q.copy()
-
-
 @lru_cache(maxsize=1)
 def _wind_from_body() -> sp.Matrix:
     """T⁻¹ = ∂(V, α)/∂(u, w) at the reference, from V = √(u² + w²), α = atan2(w, u).
@@ -84,27 +78,14 @@ def _wind_from_body() -> sp.Matrix:
     return wind.jacobian([u, w]).xreplace({u: U0, w: W0})
 
 
-@lru_cache(maxsize=8)
-def _blocks_cached(states: tuple[str, ...]) -> tuple[sp.Matrix, sp.Matrix]:
-    # P is the identity but for the (u, w) block T, so P⁻¹ is the identity but for T⁻¹.
-    n = len(states)
-    P, Q = sp.eye(n), sp.eye(n)
-    i, j = states.index("u"), states.index("w")
-    T, T_inverse = _body_from_wind(), _wind_from_body()
-    for a, row in enumerate((i, j)):
-        for b, col in enumerate((i, j)):
-            P[row, col] = T[a, b]
-            Q[row, col] = T_inverse[a, b]
-    return P, Q
-
-
 def _changed(matrix: sp.Matrix, block: tuple[int, int], rows: sp.Matrix | None,
              columns: sp.Matrix | None) -> sp.Matrix:
     """Q·matrix·P with Q and P the identity but for the 2×2 ``rows`` and ``columns`` on
-    the ``block`` indices (None: the identity), as :func:`_blocks` gives them.
+    the ``block`` indices (None: the identity).
 
     Only the two rows and two columns change, so they are the only ones computed: the
-    products of sympy matrices multiply every entry (a sixth of the wind forms' time).
+    products of whole sympy matrices multiply every entry (a sixth of the wind forms'
+    time). The tests compare the two.
     """
     result = matrix.copy()
     i, j = block
@@ -140,8 +121,9 @@ def wind_form(body: Form) -> Form:
     """
     block = body.states.index("u"), body.states.index("w")
     T, T_inverse = _body_from_wind(), _wind_from_body()
-    M_, A_, B_ = (expand_cancel(_changed(m, block, T_inverse, T if k < 2 else None))
-                  for k, m in enumerate((body.M, body.A, body.B)))
+    M_ = expand_cancel(_changed(body.M, block, T_inverse, T))
+    A_ = expand_cancel(_changed(body.A, block, T_inverse, T))
+    B_ = expand_cancel(_changed(body.B, block, T_inverse, None))
     states = tuple(WIND_STATES.get(s, s) for s in body.states)
     body_outputs = _changed(body.C, block, None, T)
     rows = [list(sp.eye(len(states)).row(k)) for k in range(len(states))]

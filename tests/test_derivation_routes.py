@@ -41,9 +41,23 @@ def test_inverse_change_of_variables_is_the_inverse_of_its_jacobian():
     assert (T_inverse * T).applyfunc(sp.cancel) == sp.eye(2)
 
 
+def _blocks(states: tuple[str, ...]) -> tuple[sp.Matrix, sp.Matrix]:
+    """P (body states from wind states) and Q = P⁻¹ as whole matrices: the identity but
+    for the (u, w) block T = ∂(u, w)/∂(V, α) and its inverse."""
+    n = len(states)
+    P, Q = sp.eye(n), sp.eye(n)
+    i, j = states.index("u"), states.index("w")
+    T, T_inverse = wind.body_from_wind(), wind._wind_from_body()
+    for a, row in enumerate((i, j)):
+        for b, col in enumerate((i, j)):
+            P[row, col] = T[a, b]
+            Q[row, col] = T_inverse[a, b]
+    return P, Q
+
+
 @pytest.mark.parametrize("states", [LONGITUDINAL, LONGITUDINAL_EXTENDED])
 def test_wind_blocks_equal_the_simplified_matrix_inverse(states):
-    P, Q = wind._blocks(states)
+    P, Q = _blocks(states)
     assert Q == P.inv().applyfunc(sp.simplify)
     assert (Q * P).applyfunc(sp.cancel) == sp.eye(len(states))
 
@@ -70,7 +84,7 @@ def test_output_rows_equal_the_simplified_derivatives(states):
 def test_wind_output_rows_equal_the_simplified_products(states):
     body = next(f for f in forms_module.forms() if f.states == states)
     form = wind.wind_form(body)
-    P, _Q = wind._blocks(states)
+    P, _Q = _blocks(states)
     body_outputs = body.C * P
     for name in ("u", "w", "gamma"):
         expected = [sp.simplify(e) for e in body_outputs.row(body.outputs.index(name))]
@@ -78,6 +92,21 @@ def test_wind_output_rows_equal_the_simplified_products(states):
 
 
 MODELS = [ForceModel(), ForceModel(frozenset({"Mwdot", "Xq"}))]
+
+
+@pytest.mark.parametrize("force_model", MODELS, ids=["default", "without Mwdot and Xq"])
+def test_wind_forms_equal_the_products_of_whole_matrices(force_model):
+    # wind_form changes only the (u, w) rows and columns; route 2: Q·M·P, Q·A·P and Q·B
+    # multiplied out as whole sympy matrices, each entry brought to lowest terms alike.
+    for body in forms_module.forms(force_model, ("longitudinal", "longitudinal_extended")):
+        form = wind.wind_form(body)
+        P, Q = _blocks(body.states)
+        for name, product in (("M", Q * body.M * P), ("A", Q * body.A * P), ("B", Q * body.B)):
+            assert getattr(form, name) == forms_module.expand_cancel(product), (body.name, name)
+        outputs = body.C * P
+        for row in ("u", "w", "gamma"):
+            assert list(form.C.row(form.outputs.index(row))) == [
+                forms_module.lowest_terms(e) for e in outputs.row(body.outputs.index(row))]
 
 
 @pytest.mark.parametrize("force_model", MODELS, ids=["default", "without Mwdot and Xq"])

@@ -161,7 +161,8 @@ class CriterionRating:
         Level 1: its limit nearest to failing (every limit of Level 1 holds). Level 2 or 3:
         the limit of the Level above most violated (why the criterion is not better; the
         Level's own limits all hold). Worse than Level 3: the Level 3 limit most violated.
-        None when not rated. Its margin is negative exactly when the Level is not 1.
+        None when not rated. Below Level 1 it is a limit missed: its margin is negative, or
+        zero on a strict bound (ζ_d > 0 at ζ_d = 0).
         """
         return self.missed if self.level in (2, 3) else self.limit
 
