@@ -99,6 +99,12 @@ class LimitCheck:
     unit: str
     note: str | None = None
 
+    @property
+    def measured_figures(self) -> int:
+        """Significant figures to print :attr:`measured` with beside the limit: 4, or more
+        where 4 would print it as the limit or past it (:func:`digits_beside`)."""
+        return digits_beside(self.measured, self.value, 4)
+
     def describe(self) -> str:
         """Return e.g. "roll_time_constant ≤ 1.4"."""
         return Limit(self.quantity, self.bound, self.value, self.exclusive).describe()
@@ -228,8 +234,7 @@ class FlyingQualitiesRating:
         for r in self.ratings:
             c = r.deciding
             unit = "" if c is None or c.unit == "1" else f" {c.unit}"
-            measured = "" if c is None else _shown(  # never printed as its limit
-                c.measured, f".{digits_beside(c.measured, c.value, 4)}g")
+            measured = "" if c is None else _shown(c.measured, f".{c.measured_figures}g")
             cells = ("", "", "") if c is None else (r.deciding_text(), measured,
                                                     _shown(c.margin, "+.3g", unit, ""))
             rows.append((r.title, r.verdict, *cells, r.citation))

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 from typing import Any
 
-from smallpert.analysis.beside import digits_beside
 from smallpert.analysis.documents import ItemList, Math, Note, Paragraph, Table, Text
 from smallpert.analysis.documents.model import Block, Inline
 from smallpert.analysis.flying_qualities.condition import CRITERION_MODES
@@ -105,9 +104,8 @@ def rating_table(rating: Any, caption: Inline, *, short: bool = False) -> Table:
                          else limit_math(c, name_level=c.level != x.level))
         if short:
             unit = "" if c is None or c.unit == "1" else f" {c.unit}"
-            measured = Text("" if c is None or c.measured is None else  # not as its limit
-                            f"{format_number(c.measured, digits_beside(c.measured, c.value, 4))}"
-                            f"{unit}")
+            measured = Text("" if c is None or c.measured is None
+                            else f"{format_number(c.measured, c.measured_figures)}{unit}")
             rows.append([Text(CRITERION_LABELS.get(x.key, x.title)), Text(x.verdict), limit,
                          measured, Text(x.paragraph)])
         else:
